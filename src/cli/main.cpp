@@ -218,6 +218,22 @@ void check_table(const Table& t, const TableSpec& spec, const std::string& golde
   }
 }
 
+/// Before baking: the output directory exists and takes files, the temporaries of a killed bake
+/// are gone, and no file the bake would replace is read-only (found now, not after a long bake).
+void prepare_output(const std::string& dir, const Recipe& recipe, const std::set<std::string>& only,
+                    const std::vector<std::string>& other_files) {
+  ensure_directory(dir);
+  check_writable_directory(dir);
+  remove_stale_temporaries(dir);
+  for (const TableSpec& spec : recipe.tables) {
+    if (!only.empty() && !only.count(spec.name)) continue;
+    for (Format f : spec.formats) check_replaceable(output_path(spec, f, dir));
+  }
+  for (const std::string& f : other_files) {
+    if (!f.empty()) check_replaceable(f);
+  }
+}
+
 int run_bake(BakeOptions o, CLI::App* command) {
   if (!o.preset.empty()) {
     const auto dirs = preset_directories(executable_path());
@@ -239,7 +255,9 @@ int run_bake(BakeOptions o, CLI::App* command) {
   }
   const bool checking = !o.check.empty();
   PathDiff check;
-  if (!checking) remove_stale_temporaries(dir);  // left by a bake that was killed
+  const std::string manifest_path = (std::filesystem::path(dir) / "manifest.json").string();
+  if (!checking) prepare_output(dir, recipe, only, {manifest_path, o.report});
+  OutputBatch batch;  // every file appears at the end, together, or none does
   std::vector<TableReport> reports;
   std::vector<Table> tables;
   std::vector<ManifestTable> manifest;
@@ -257,9 +275,10 @@ int run_bake(BakeOptions o, CLI::App* command) {
     }
   }
   if (checking) return report_diff(check, false);
-  throw_if_stopped();
-  write_text_file((std::filesystem::path(dir) / "manifest.json").string(), manifest_json(o.recipe, dir, manifest));
+  write_text_file(manifest_path, manifest_json(o.recipe, dir, manifest));
   if (!o.report.empty()) write_text_file(o.report, report_json(reports));
+  throw_if_stopped();
+  batch.commit();
   if (!o.quiet) std::cout << summary_text(reports);
   return 0;
 }
@@ -319,6 +338,8 @@ int main(int argc, char** argv) {
   const std::string verb = app.get_subcommands().front()->get_name();
   // SIGINT / SIGTERM: the work loops stop at the next item and the output files unwind (cancel.h).
   for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int s) { brdfbake::request_stop(s); });
+  // A file-size limit (ulimit -f) then fails the write like a full disk, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     if (bake->parsed()) return run_bake(bake_options, bake);
     if (inspect->parsed()) return run_inspect(inspect_options);

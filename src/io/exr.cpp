@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "brdfbake/io/atomic_file.h"
@@ -76,12 +77,60 @@ int64_t stacked_slices(const std::vector<std::pair<std::string, std::string>>& k
   return y > 0 && z > 1 && y * z == rows ? z : 1;
 }
 
+/// Reads a NUL-terminated header string of at most `limit` characters; false if it has none.
+bool read_header_string(std::istream& in, size_t limit, std::string& out) {
+  out.clear();
+  for (char c; in.get(c);) {
+    if (c == '\0') return true;
+    if (out.size() == limit) return false;
+    out.push_back(c);
+  }
+  return false;
+}
+
+/// OpenEXR 3.1 allocates every header attribute at the size its file states before reading it,
+/// so a 2 kB file could make it allocate 2 GB (found by the EXR fuzzer). The header is walked here
+/// first (OpenEXR 2.0 file layout: magic, version, then name, type, int32 size, value ... and an
+/// empty name) and each size checked against the bytes the file has left.
+void check_exr_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const uint64_t file_bytes = std::filesystem::file_size(path);
+  uint8_t start[8] = {};
+  if (!in.read(reinterpret_cast<char*>(start), 8)) throw ReadError(path + ": not a readable EXR file (truncated header)");
+  const uint32_t flags = start[5] | start[6] << 8 | start[7] << 16;  // the version's bits 8..31, shifted by 8
+  if (flags & (0x08 | 0x10)) throw ReadError(path + ": a deep or multi-part EXR file is not a table brdfbake reads");
+  const size_t longest = (flags & 0x04) ? 255 : 31;  // bit 10: long attribute names
+  std::string name, type;
+  for (int count = 0;; ++count) {
+    if (!read_header_string(in, longest, name)) throw ReadError(path + ": not a readable EXR file (malformed header)");
+    if (name.empty()) return;
+    uint8_t size_bytes[4];
+    if (!read_header_string(in, longest, type) || !in.read(reinterpret_cast<char*>(size_bytes), 4) || count > 4096) {
+      throw ReadError(one_line(path + ": not a readable EXR file (malformed header attribute '" + name + "')"));
+    }
+    const int32_t size = static_cast<int32_t>(size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 | uint32_t(size_bytes[3]) << 24);
+    const uint64_t left = file_bytes - static_cast<uint64_t>(in.tellg());
+    if (size < 0 || static_cast<uint64_t>(size) > left) {
+      throw ReadError(one_line(path + ": header attribute '" + name + "' claims " + std::to_string(size) + " bytes, but " +
+                               std::to_string(left) + " are left in the file"));
+    }
+    in.seekg(size, std::ios::cur);
+  }
+}
+
 /// One line of an exception's message.
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 }  // namespace
 
 Table read_exr(const std::string& path) {
+  // OpenEXR sizes its line-offset table and line buffers from the header's data window as it opens
+  // the file, before the checks below can run: a hostile 2 kB header made it allocate and clear
+  // hundreds of MB. Its own limit (checked while the header is read) stops that first; it is far
+  // above any table (2-D at most 4096 wide, 3-D stacked 256 x 65536).
+  Imf::Header::setMaxImageSize(1 << 16, 1 << 16);
+  Imf::Header::setMaxTileSize(1 << 12, 1 << 12);
+  check_exr_header(path);
   try {
     Imf::InputFile in(path.c_str());
     const Imf::Header& h = in.header();

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <numeric>
 
@@ -250,7 +252,7 @@ void write_ktx2(const Table& t, const std::string& path) {
   {
     std::ofstream out(file.temp_path(), std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out.flush()) throw OutputError("cannot write " + path);
+    if (!out.flush()) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
   }
   file.commit();
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brdfbake/io/description.h"
+#include "brdfbake/io/atomic_file.h"
 #include "brdfbake/io/sha256.h"
 #include "brdfbake/version.h"
 
@@ -41,7 +42,7 @@ json table_json(const ManifestTable& m, const std::string& output_dir) {
   j["files"] = json::array();
   for (size_t f = 0; f < m.files.size(); ++f) {
     uint64_t bytes = 0;
-    const std::string hash = sha256_file(m.files[f], &bytes);
+    const std::string hash = sha256_file(current_location(m.files[f]), &bytes);  // a bake renames its files at the end
     j["files"].push_back({{"path", std::filesystem::relative(m.files[f], output_dir).generic_string()},
                           {"format", name(m.spec->formats[f])}, {"sha256", hash}, {"bytes", bytes}});
   }

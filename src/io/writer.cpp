@@ -13,13 +13,17 @@
 
 namespace brdfbake {
 
+std::string output_path(const TableSpec& spec, Format f, const std::string& dir) {
+  return (std::filesystem::path(dir) / (spec.name + extension(f))).string();
+}
+
 std::vector<std::string> write_table(const Table& t, const TableSpec& spec, const std::string& dir,
                                      const PreviewOptions& preview) {
   ensure_directory(dir);
   std::vector<std::string> written;
   for (Format f : spec.formats) {
     throw_if_stopped();  // SIGINT/SIGTERM: stop between files, never inside one
-    const std::string path = (std::filesystem::path(dir) / (spec.name + extension(f))).string();
+    const std::string path = output_path(spec, f, dir);
     switch (f) {
       case Format::exr: write_exr(t, path); break;
       case Format::ktx2: write_ktx2(t, path); break;

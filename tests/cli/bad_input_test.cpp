@@ -162,3 +162,69 @@ TEST(BadInput, EachExitsTwoWithOneLineOfItsClassAndLeavesTheOutputAlone) {
 }
 
 }  // namespace
+
+namespace {
+
+/// An output directory holding a complete earlier bake of two tables, and a recipe that would
+/// replace every file in it (other sizes): what a failed bake must leave exactly as it was.
+struct EarlierBake {
+  fs::path dir, out;
+  std::string recipe;
+  std::map<std::string, std::string> before;
+
+  explicit EarlierBake(const std::string& name) : dir(fresh_dir(name + std::to_string(getpid()))), out(dir / "out") {
+    fs::create_directories(dir);
+    write_recipe(8);
+    EXPECT_EQ(run("bake " + recipe + " -q -o " + out.string()).code, 0);
+    write_recipe(64);  // the bake under test: every file differs from the earlier one
+    before = snapshot(out);
+  }
+  ~EarlierBake() { fs::remove_all(dir); }
+
+  void write_recipe(int size) {
+    recipe = (dir / "two.toml").string();
+    std::ofstream r(recipe);
+    for (const char* name : {"first", "second"}) {
+      r << "[[table]]\nname = \"" << name << "\"\nkind = \"dfg\"\nsize = [" << size << ", " << size
+        << "]\nprecision = \"float\"\nformats = [\"exr\", \"ktx2\", \"header\"]\n";
+    }
+  }
+
+  /// The failed bake's one line, after checking its exit code and that nothing changed.
+  std::string failed_bake(const std::string& shell_prefix) const {
+    const Result r = shell(shell_prefix + std::string(BRDFBAKE_BINARY) + " bake " + recipe + " -q -o " + out.string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_TRUE(has_class(r.out, Class::output)) << r.out;
+    EXPECT_TRUE(snapshot(out) == before) << "an earlier output changed, or a temporary remains";
+    return r.out;
+  }
+};
+
+TEST(BadInput, AReadOnlyExistingFileIsRefusedBeforeBakingAndNothingIsReplaced) {
+  const EarlierBake e("read_only");
+  fs::permissions(e.out / "second.h", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const std::string line = e.failed_bake("");
+  EXPECT_NE(line.find("cannot replace " + (e.out / "second.h").string() + ": the file is read-only"), std::string::npos) << line;
+  EXPECT_EQ(line.find("ms"), std::string::npos) << "refused before baking: no summary";
+}
+
+TEST(BadInput, AFullDiskLeavesEveryEarlierOutputAsItWas) {
+  const EarlierBake e("full_disk");
+  // A file-size limit fails write() as a full disk does (EFBIG for ENOSPC): the first table's EXR
+  // and KTX2 (< 40 KiB) are written, its C header is not; none of them may appear.
+  const std::string line = e.failed_bake("ulimit -f 40; ");
+  EXPECT_NE(line.find("cannot write " + e.out.string()), std::string::npos) << line;
+  EXPECT_NE(line.find("File too large"), std::string::npos) << line;
+}
+
+TEST(BadInput, ADirectoryWhereAFileWouldGoIsRefused) {
+  EarlierBake e("directory_target");
+  fs::remove(e.out / "first.ktx2");
+  fs::create_directory(e.out / "first.ktx2");
+  e.before = snapshot(e.out);
+  const std::string line = e.failed_bake("");
+  EXPECT_NE(line.find("cannot replace " + (e.out / "first.ktx2").string() + ": not a regular file"), std::string::npos) << line;
+}
+
+}  // namespace

@@ -91,9 +91,21 @@ TEST_F(Interrupt, SigkillLeavesOnlyAHiddenTemporaryThatTheNextBakeRemoves) {
     if (!temporaries.empty()) break;
   }
   // Plant one if no kill landed inside a write, as a killed writer leaves it.
-  if (temporaries.empty()) std::ofstream(out / ".t0.brdfbake-tmp.exr") << "partial";
+  if (temporaries.empty()) std::ofstream(out / ".t0.brdfbake-tmp.1.exr") << "partial";
   ASSERT_EQ(run("bake " + recipe() + " -q -o " + out.string() + " --only t0").code, 0);
   EXPECT_TRUE(check_files(out, true).empty()) << "the next bake removed the temporaries";
+}
+
+TEST_F(Interrupt, TheSweepSparesTheTemporariesOfABakeStillRunning) {
+  const fs::path out = dir() / "out_live";
+  fs::create_directories(out);
+  // This test's own process plays the live bake writing into the same directory.
+  const std::string live = ".t1.brdfbake-tmp." + std::to_string(getpid()) + ".exr", dead = ".t2.brdfbake-tmp.exr";
+  std::ofstream(out / live) << "being written";
+  std::ofstream(out / dead) << "left by a killed bake";
+  ASSERT_EQ(run("bake " + recipe() + " -q -o " + out.string() + " --only t0").code, 0);
+  EXPECT_TRUE(fs::exists(out / live)) << "a live bake's temporary was removed";
+  EXPECT_FALSE(fs::exists(out / dead)) << "a dead bake's temporary remains";
 }
 
 }  // namespace

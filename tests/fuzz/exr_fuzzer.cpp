@@ -13,6 +13,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // OpenEXR reads files: one per process, rewritten for every input.
   static const std::string path = "/tmp/brdfbake-exr-fuzz-" + std::to_string(getpid()) + ".exr";
+  static const struct Cleanup {
+    ~Cleanup() { std::remove(path.c_str()); }
+  } cleanup;
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) std::abort();
   std::fwrite(data, 1, size, f);

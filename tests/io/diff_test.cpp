@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <Imath/half.h>
 
 #include <bit>
@@ -167,6 +169,40 @@ TEST_F(Diff, BadFilesAreReadErrors) {
     } catch (const ReadError& e) {
       const std::string m = e.what();
       EXPECT_EQ(m.rfind(path(bad), 0), 0u) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+}
+
+TEST_F(Diff, HostileExrHeadersAreRefusedBeforeOpenExrAllocates) {
+  write_exr(dfg(), path("good.exr"));
+  std::ifstream in(path("good.exr"), std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), {});
+  // The int32 size field after an attribute's name and type.
+  const size_t channels_size = good.find(std::string("channels\0chlist\0", 16)) + 16;
+  const size_t window = good.find(std::string("dataWindow\0box2i\0", 17)) + 17 + 4;  // its xMin, yMin, xMax, yMax
+  auto hostile = [&](const std::string& name, size_t at, std::string bytes) {
+    std::string b = good;
+    b.replace(at, bytes.size(), bytes);
+    std::ofstream(path(name), std::ios::binary) << b;
+  };
+  hostile("huge_attribute.exr", channels_size, std::string("\x00\x00\x00\x70", 4));  // 1879048192 bytes (3.1 allocated it)
+  hostile("negative_size.exr", channels_size, std::string("\xff\xff\xff\xff", 4));
+  hostile("tall_window.exr", window + 12, std::string("\x00\x00\x00\x40", 4));  // yMax = 2^30: an offset table of 2^30 lines
+  hostile("multipart.exr", 5, std::string("\x10", 1));
+  const std::map<std::string, std::string> says{
+      {"huge_attribute.exr", "header attribute 'channels' claims 1879048192 bytes, but "},
+      {"negative_size.exr", "header attribute 'channels' claims -1 bytes"},
+      {"tall_window.exr", "not a readable EXR file"},
+      {"multipart.exr", "a deep or multi-part EXR file is not a table"}};
+  for (const auto& [name, message] : says) {
+    SCOPED_TRACE(name);
+    try {
+      read_table(path(name));
+      ADD_FAILURE() << "accepted";
+    } catch (const ReadError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path(name) + ": " + message), std::string::npos) << m;
       EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     }
   }

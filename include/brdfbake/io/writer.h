@@ -11,6 +11,9 @@
 
 namespace brdfbake {
 
+/// dir/NAME.EXT, where write_table writes `spec`'s format `f`.
+std::string output_path(const TableSpec& spec, Format f, const std::string& dir);
+
 /// Writes dir/NAME.EXT for each format of `spec` (previews with `preview`); returns the paths written.
 std::vector<std::string> write_table(const Table& t, const TableSpec& spec, const std::string& dir,
                                      const PreviewOptions& preview = {});

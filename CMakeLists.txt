@@ -87,7 +87,10 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+option(BRDFBAKE_BENCH "Build the Google Benchmark cases in bench/" ON)
+if(BRDFBAKE_BENCH)
+  add_subdirectory(bench)
+endif()
 
 # cmake --install: the tool, the library and its public headers, the configs (recipes, presets,
 # the OCIO config) and a CMake package: find_package(brdfbake) gives brdfbake::brdfbake,

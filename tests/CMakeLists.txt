@@ -4,14 +4,19 @@ find_package(GTest REQUIRED)
 add_library(brdfbake_test_support STATIC support/oracles.cpp)
 target_compile_definitions(brdfbake_test_support PUBLIC BRDFBAKE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# One test executable per area, mirroring src/; every test is a ctest test.
+# One test executable per area, mirroring src/; every test is a ctest test. COST: ctest starts
+# costly tests first (a clean build has no timings of its own), so that they do not run last alone.
 function(brdfbake_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE brdfbake_core brdfbake_test_support GTest::gtest_main PkgConfig::OIIO
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE BRDFBAKE_BINARY="$<TARGET_FILE:brdfbake>"
                              BRDFBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${arg_COST})
 endfunction()
 
 include(GoogleTest)
@@ -23,11 +28,11 @@ brdfbake_test(tables_test tables/dfg_test.cpp tables/energy_test.cpp tables/g1_t
 brdfbake_test(sheen_test tables/sheen_test.cpp physics/charlie_test.cpp)
 brdfbake_test(diffuse_favg_test tables/diffuse_test.cpp tables/favg_test.cpp)
 brdfbake_test(glass_test tables/glass_test.cpp)
-brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp)
+brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp COST 100)
 add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)
 brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
-brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp)
+brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 add_subdirectory(ktx)
 add_subdirectory(preview)

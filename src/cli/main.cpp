@@ -6,6 +6,7 @@
 #include <csignal>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -50,7 +51,18 @@ struct BakeOptions {
   PreviewOptions preview;
 };
 
-/// The progress line on stderr: only on a terminal, only once a bake has run for a second.
+/// A duration as a person reads it: "42 s", "7 min 05 s", "52 h 38 min".
+std::string human_duration(double seconds) {
+  const long s = std::lround(seconds);
+  char buf[48];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%ld s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld h %02ld min", s / 3600, s / 60 % 60);
+  return buf;
+}
+
+/// The progress line on stderr: only on a terminal, only once a table has baked for a second.
+/// The ETA is the table's own: its elapsed time scaled by the fraction still to do.
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
@@ -59,25 +71,22 @@ class ProgressLine {
   }
   ProgressFn reporter(const std::string& table) {
     if (!enabled_) return {};
-    return [this, table](double fraction) {
-      const double t = seconds();
-      if (t < 1.0 || (t - last_ < 0.1 && fraction < 1)) return;
-      last_ = t;
+    const auto start = std::chrono::steady_clock::now();
+    return [this, table, start, last = 0.0](double fraction) mutable {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (t < 1.0 || (t - last < 0.1 && fraction < 1)) return;
+      last = t;
       shown_ = true;
-      const double eta = fraction > 0 ? t * (1 - fraction) / fraction : 0;
-      std::fprintf(stderr, "\rbrdfbake: %s %5.1f%%  %.1f s, about %.0f s to go ", table.c_str(), 100 * fraction, t, eta);
+      const std::string eta = fraction > 0 ? "about " + human_duration(t * (1 - fraction) / fraction) + " to go" : "";
+      std::fprintf(stderr, "\rbrdfbake: %s %*.*f%%  %s, %s   ", table.c_str(), 6, fraction < 0.01 ? 3 : 1, 100 * fraction,
+                   human_duration(t).c_str(), eta.c_str());
       std::fflush(stderr);
     };
   }
 
  private:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
   bool enabled_;
   bool shown_ = false;
-  double last_ = 0;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 struct InspectOptions {

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/io/description.h"
 
-#include <Imath/half.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,9 +23,7 @@ std::vector<double> storage_error(const Table& t) {
   std::vector<double> worst(n, 0.0);
   for (size_t i = 0; i < t.values.size(); ++i) {
     const double v = t.values[i];
-    const double stored = p == Precision::half ? static_cast<double>(static_cast<float>(half(static_cast<float>(v))))
-                                               : static_cast<double>(static_cast<float>(v));
-    worst[i % n] = std::max(worst[i % n], std::abs(stored - v));
+    worst[i % n] = std::max(worst[i % n], std::abs(stored_value(v, p) - v));
   }
   return worst;
 }

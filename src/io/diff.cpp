@@ -99,9 +99,7 @@ int64_t ulp_distance(double a, double b, Precision p) {
 }
 
 Table as_stored(Table t) {
-  for (double& v : t.values) {
-    v = t.storage == Precision::half ? static_cast<float>(half(static_cast<float>(v))) : static_cast<float>(v);
-  }
+  for (double& v : t.values) v = stored_value(v, t.storage);
   return t;
 }
 
@@ -123,10 +121,10 @@ std::string texel_coordinates(const Table& t, size_t texel) {
   const int x = static_cast<int>(texel % t.width());
   const int y = static_cast<int>(texel / t.width() % t.height());
   const int z = static_cast<int>(texel / t.width() / t.height());
-  std::string s = axis_value(t.axes[0], x), at = std::to_string(x);
-  if (t.dimensions() > 1) s += ", " + axis_value(t.axes[1], y), at += ", " + std::to_string(y);
-  if (t.dimensions() > 2) s += ", " + axis_value(t.axes[2], z), at += ", " + std::to_string(z);
-  return s + " (texel " + at + ")";
+  std::string s = axis_value(t.axes[0], x);
+  if (t.dimensions() > 1) s += ", " + axis_value(t.axes[1], y);
+  if (t.dimensions() > 2) s += ", " + axis_value(t.axes[2], z);
+  return s + " (texel " + t.texel_label(texel) + ")";
 }
 
 std::string diff_text(const TableDiff& d) {

@@ -111,8 +111,8 @@ void check_exr_header(const std::string& path) {
     const int32_t size = static_cast<int32_t>(size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 | uint32_t(size_bytes[3]) << 24);
     const uint64_t left = file_bytes - static_cast<uint64_t>(in.tellg());
     if (size < 0 || static_cast<uint64_t>(size) > left) {
-      throw ReadError(one_line(path + ": header attribute '" + name + "' claims " + std::to_string(size) + " bytes, but " +
-                               std::to_string(left) + " are left in the file"));
+      throw ReadError(one_line(path + ": not a readable EXR file (header attribute '" + name + "' claims " + std::to_string(size) +
+                               " bytes, but " + std::to_string(left) + " are left in the file)"));
     }
     in.seekg(size, std::ios::cur);
   }

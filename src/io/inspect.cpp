@@ -38,7 +38,9 @@ const char* axis_letter[3] = {"x", "y", "z"};
 std::string inspect_text(const Table& t, const std::string& path, const std::string& format) {
   std::string s = path + ": " + (t.kind.empty() ? "a" : t.kind) + " table" + (t.name.empty() ? "" : " '" + t.name + "'") +
                   ", " + shape(t) + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
-                  ", " + name(t.storage) + ", " + format + "\n";
+                  ", " + name(t.storage) + ", " + format +
+                  (t.ktx2_components > t.channel_count() ? " in " + std::to_string(t.ktx2_components) + " components (ktx2_format)" : "") +
+                  "\n";
   const std::vector<Range> r = ranges(t);
   const std::vector<std::string> file = file_channel_names(std::min(3, t.channel_count()));
   for (int c = 0; c < t.channel_count(); ++c) {
@@ -67,6 +69,7 @@ std::string inspect_json(const Table& t, const std::string& path, const std::str
   j["dimensions"] = nlohmann::ordered_json::array();
   for (const Axis& a : t.axes) j["dimensions"].push_back(a.size);
   j["storage"] = name(t.storage);
+  if (t.ktx2_components > 0) j["ktx2_components"] = t.ktx2_components;
   const std::vector<Range> r = ranges(t);
   j["channels"] = nlohmann::ordered_json::array();
   for (int c = 0; c < t.channel_count(); ++c) {

@@ -29,11 +29,14 @@ constexpr uint64_t header_bytes = 80;       // identifier, §3.2-3.8 fields and 
 constexpr uint64_t level_index_bytes = 24;  // §3.9.7: byteOffset, byteLength, uncompressedByteLength
 constexpr uint64_t dfd_offset = header_bytes + level_index_bytes;  // one level; the DFD follows (§2)
 
-/// The key of the entry that marks the fourth channel of a 3-channel table as padding.
+/// The key of the entry that names the components that are padding, not channels of the table:
+/// "A: ..." for a 3-channel table, or those a recipe's ktx2_format adds ("B, A: ..." for 2 in 4).
 constexpr char padding_key[] = "brdfbake:padding";
-constexpr char padding_value[] =
-    "A: 0 in every texel, not part of the table (3-channel tables are stored as RGBA because few GPUs "
+constexpr char three_in_four[] =
+    "0 in every texel, not part of the table (3-channel tables are stored as RGBA because few GPUs "
     "sample R16G16B16_SFLOAT or R32G32B32_SFLOAT images)";
+constexpr char by_recipe[] = "0 in every texel, not part of the table (the recipe's ktx2_format)";
+const char* const component_names[] = {"R", "G", "B", "A"};
 
 /// An uncompressed signed float format (§3.2 vkFormat, with Vulkan's enum values).
 struct TexelFormat {
@@ -50,14 +53,48 @@ constexpr TexelFormat formats[] = {
     {103, "VK_FORMAT_R32G32_SFLOAT", 2, 4}, {109, "VK_FORMAT_R32G32B32A32_SFLOAT", 4, 4},
 };
 
-/// The format a table is stored in: its channels (3 padded to 4) at its storage precision.
+/// The components per texel: as the recipe's ktx2_format says, else the channels (3 padded to 4).
+int components_of(const Table& t) {
+  if (t.ktx2_components >= t.channel_count()) return t.ktx2_components;
+  return t.channel_count() == 3 ? 4 : t.channel_count();
+}
+
+/// The format a table is stored in: its components at its storage precision.
 const TexelFormat& format_of(const Table& t) {
-  const int channels = t.channel_count() == 3 ? 4 : t.channel_count();
+  const int channels = components_of(t);
   const uint32_t type_size = t.storage == Precision::half ? 2 : 4;
   for (const TexelFormat& f : formats) {
     if (f.channels == channels && f.type_size == type_size) return f;
   }
-  throw std::invalid_argument("KTX2 tables have 1 to 3 channels, not " + std::to_string(t.channel_count()));
+  throw std::invalid_argument("KTX2 tables have 1 to 4 channels, not " + std::to_string(t.channel_count()));
+}
+
+/// The padding entry's value: the padded components, then why ("" if none is padding).
+std::string padding_value(const Table& t) {
+  const int components = components_of(t);
+  std::string names;
+  for (int c = t.channel_count(); c < components; ++c) names += std::string(names.empty() ? "" : ", ") + component_names[c];
+  if (names.empty()) return "";
+  return names + ": " + (t.ktx2_components > 0 ? by_recipe : three_in_four);
+}
+
+/// How many leading components of a file are the table's channels: all but the last ones its
+/// padding entry names ("B, A: ..." for two of four).
+int table_channels(int components, const std::string& padding) {
+  const size_t colon = padding.find(':');
+  if (colon == std::string::npos) return components;
+  std::vector<std::string> named;
+  for (size_t at = 0; at < colon;) {
+    const size_t comma = std::min(padding.find(", ", at), colon);
+    named.push_back(padding.substr(at, comma - at));
+    at = comma == colon ? colon : comma + 2;
+  }
+  const int padded = static_cast<int>(named.size());
+  if (padded >= components) return components;
+  for (int k = 0; k < padded; ++k) {
+    if (named[k] != component_names[components - padded + k]) return components;
+  }
+  return components - padded;
 }
 
 /// The fields of the header (§3.2-3.9) in file order, each read and written by one loop.
@@ -159,7 +196,7 @@ std::vector<std::pair<std::string, std::string>> key_values(const Table& t) {
   auto kv = describe(t);
   kv.push_back({"KTXorientation", orientation(t)});
   kv.push_back({"KTXwriter", std::string("brdfbake ") + version});  // §5.5
-  if (t.channel_count() == 3) kv.push_back({padding_key, padding_value});
+  if (const std::string padding = padding_value(t); !padding.empty()) kv.push_back({padding_key, padding});
   std::stable_sort(kv.begin(), kv.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   kv.erase(std::unique(kv.begin(), kv.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
            kv.end());
@@ -403,8 +440,7 @@ class Decoder {
   /// The table of the level data, described by the brdfbake keys if there are any.
   Table table(const TexelFormat& f, const std::vector<std::pair<std::string, std::string>>& kv) const {
     const auto pad = std::find_if(kv.begin(), kv.end(), [](const auto& e) { return e.first == padding_key; });
-    const bool padded = f.channels == 4 && pad != kv.end() && pad->second.rfind("A:", 0) == 0;
-    const int n = padded ? 3 : f.channels;
+    const int n = pad == kv.end() ? f.channels : table_channels(f.channels, pad->second);
     Table t;
     t.axes.push_back({"x", "x", Mapping::linear, Grid::texel_center, static_cast<int>(h_.width)});
     if (h_.height > 0) t.axes.push_back({"y", "y", Mapping::linear, Grid::texel_center, static_cast<int>(h_.height)});
@@ -421,6 +457,7 @@ class Decoder {
     // describe() names one channel "Y" (io/description.h); four are foreign, R G B A.
     apply_description(t, kv, n < 4 ? file_channel_names(n) : dfd_names);
     std::erase_if(t.attributes, [](const auto& a) { return "brdfbake:" + a.first == padding_key; });
+    if (pad != kv.end() && pad->second.find(by_recipe) != std::string::npos) t.ktx2_components = f.channels;  // re-encodes alike
     return t;
   }
 };

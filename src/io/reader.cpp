@@ -109,10 +109,8 @@ Table read_table(const std::string& path) {
   }
   for (size_t i = 0; i < t.values.size(); ++i) {
     if (std::isfinite(t.values[i])) continue;
-    const size_t texel = i / t.channel_count();
     throw ReadError(one_line(path + ": channel " + t.channels[i % t.channel_count()].name + " is " +
-                    (std::isnan(t.values[i]) ? "NaN" : "infinite") + " at texel " + std::to_string(texel % t.width()) +
-                    ", " + std::to_string(texel / t.width() % t.height()) + (t.dimensions() > 2 ? ", " + std::to_string(texel / t.width() / t.height()) : "")));
+                             (std::isnan(t.values[i]) ? "NaN" : "infinite") + " at texel " + t.texel_label(i / t.channel_count())));
   }
   return t;
 }

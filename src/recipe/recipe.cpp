@@ -2,6 +2,7 @@
 #include "brdfbake/recipe/recipe.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -282,6 +283,29 @@ class Reader {
     if (k == TableKind::glass_eavg) s.ior.size = s.size[1];
   }
 
+  /// ktx2_format: the Vulkan format of the KTX2 file, for engines that upload only some formats
+  /// (RGBA, say); components past the table's channels hold 0. It must hold every channel, agree
+  /// with a precision key, and come with formats listing "ktx2".
+  void ktx2_format(const toml::table& t, TableSpec& s, int channels, const std::string& where) const {
+    const toml::node* n = t.get("ktx2_format");
+    if (!n) return;
+    const std::vector<std::string> names{"R16_SFLOAT", "R16G16_SFLOAT", "R16G16B16A16_SFLOAT",
+                                         "R32_SFLOAT", "R32G32_SFLOAT", "R32G32B32A32_SFLOAT"};
+    const int i = choice(t, "ktx2_format", names, 0, where);
+    const int components = std::array{1, 2, 4}[i % 3];
+    const Precision precision = i < 3 ? Precision::half : Precision::float32;
+    const std::string key = "key 'ktx2_format' in " + where + " is " + names[i];
+    if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) fail(n, key + ", but 'formats' does not list \"ktx2\"");
+    if (components < channels) {
+      fail(n, key + ": it holds " + std::to_string(components) + " channel" + (components > 1 ? "s" : "") + ", the table has " +
+                  std::to_string(channels));
+    }
+    if (t.get("precision") && s.precision != precision) {
+      fail(n, key + ": its components are " + (i < 3 ? "16" : "32") + "-bit floats, but precision = \"" + name(s.precision) + "\"");
+    }
+    s.precision = precision, s.auto_precision = false, s.ktx2_components = components;
+  }
+
   std::vector<int> size(const toml::table& t, const std::string& where, int dims) const {
     const toml::node* n = t.get("size");
     if (!n) fail(&t, where + " needs a key 'size'");
@@ -334,12 +358,13 @@ class Reader {
     return {"name", "kind", "size", "distribution", "masking", "roughness_axis", "grid",
             "layout", "precision", "formats", "method", "tolerance", "sampler", "points", "lookup_tolerance", "lookup_min_nov",
             "samples", "replicas", "seed", "arithmetic", "visibility", "fresnel", "ior", "ior_mapping",
-            "transmission_masking", "side", "transpose", "min_mu", "compat_shipped", "ior_clamp"};
+            "transmission_masking", "side", "transpose", "min_mu", "compat_shipped", "ior_clamp", "ktx2_format"};
   }
 
   /// Keys of a multi-channel table that set its shared axes and storage: table-level only.
   static std::set<std::string> shared_keys() {
-    return {"size", "grid", "roughness_axis", "precision", "ior", "ior_mapping", "ior_clamp", "transpose", "min_mu", "compat_shipped"};
+    return {"size", "grid", "roughness_axis", "precision", "ior", "ior_mapping", "ior_clamp", "transpose", "min_mu", "compat_shipped",
+            "ktx2_format"};
   }
 
   TableSpec table(const toml::table& t, int index, const std::string& label = "") const {
@@ -394,6 +419,7 @@ class Reader {
     kind_options(t, s, where);
     engine_layout(t, s, where);
     method(t, s, where);
+    ktx2_format(t, s, static_cast<int>(kind_channels(s).size()), where);
     std::ostringstream entry;
     entry << toml::toml_formatter(t, toml::format_flags::none);
     s.recipe_entry = entry.str();
@@ -406,7 +432,7 @@ class Reader {
   toml::table merged(const toml::table& t, const toml::table& c) const {
     toml::table m;
     for (const auto& [key, node] : t) {
-      if (key != "channel" && key != "formats" && key != "name") m.insert(key, node);
+      if (key != "channel" && key != "formats" && key != "name" && key != "ktx2_format") m.insert(key, node);
     }
     for (const auto& [key, node] : c) {
       if (key != "channel" && key != "name") m.insert_or_assign(key, node);
@@ -510,6 +536,7 @@ class Reader {
     if (first.size.size() == 3 && std::count(s.formats.begin(), s.formats.end(), Format::png16)) {
       fail(t.get("formats"), "key 'formats' in " + where + " lists 'png16': a data PNG holds 1-D and 2-D tables");
     }
+    ktx2_format(t, s, static_cast<int>(s.sources.size()), where);
     std::ostringstream entry;
     entry << toml::toml_formatter(t, toml::format_flags::none);
     s.recipe_entry = entry.str();

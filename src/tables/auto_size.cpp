@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/tables/auto_size.h"
 
-#include <Imath/half.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,10 +11,6 @@
 namespace brdfbake {
 
 namespace {
-
-double stored(double v, Precision p) {
-  return p == Precision::half ? static_cast<float>(half(static_cast<float>(v))) : static_cast<float>(v);
-}
 
 /// Texel-space coordinate and clamped neighbours along one axis.
 struct Tap {
@@ -36,7 +30,7 @@ constexpr int max_size = 4096;
 
 double lookup(const Table& t, int c, double x, double y, Precision storage) {
   const Tap tx = tap(t.axes[0], x);
-  auto v = [&](int i, int j) { return stored(t.at(i, j, c), storage); };
+  auto v = [&](int i, int j) { return stored_value(t.at(i, j, c), storage); };
   if (t.axes.size() == 1) return (1 - tx.f) * v(tx.i0, 0) + tx.f * v(tx.i1, 0);
   const Tap ty = tap(t.axes[1], y);
   const double lo = (1 - tx.f) * v(tx.i0, ty.i0) + tx.f * v(tx.i1, ty.i0);

@@ -79,11 +79,7 @@ void check_bounds(const Table& t, const TableSpec& spec) {
     const double v = t.values[i], e = t.error[i];
     const double top = bound[i % n] + (std::isfinite(e) ? e : 0) + 1e-12;
     if (std::isfinite(v) && v >= 0 && v <= top && !std::isnan(e) && e >= 0) continue;
-    const size_t texel = i / n;
-    std::string at = std::to_string(texel % t.width());
-    if (t.dimensions() > 1) at += ", " + std::to_string(texel / t.width() % t.height());
-    if (t.dimensions() > 2) at += ", " + std::to_string(texel / t.width() / t.height());
-    throw InternalError("table '" + t.name + "': channel " + t.channels[i % n].name + " at texel (" + at + ") is " +
+    throw InternalError("table '" + t.name + "': channel " + t.channels[i % n].name + " at texel (" + t.texel_label(i / n) + ") is " +
                         format_number(v) + " (error estimate " + format_number(e) + "), outside [0, " +
                         format_number(bound[i % n]) + "]");
   }
@@ -170,6 +166,7 @@ Table bake(const TableSpec& spec, const ProgressFn& progress) {
   if (spec.auto_size) return bake_auto_size(spec, progress);
   Table t = spec.combined() ? bake_combined(spec, progress) : bake_single(spec, progress);
   t.storage = spec.precision;
+  t.ktx2_components = spec.ktx2_components;
   t.attributes.push_back({"recipe_entry", spec.recipe_entry});
   return t;
 }

@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/tables/table.h"
 
+#include <Imath/half.h>
+
 #include <algorithm>
 #include <cstdio>
 
 namespace brdfbake {
+
+double stored_value(double v, Precision p) {
+  const float f = static_cast<float>(v);
+  return p == Precision::half ? static_cast<float>(half(f)) : f;
+}
 
 double Table::max_error(int c) const {
   double m = 0;
@@ -13,6 +20,13 @@ double Table::max_error(int c) const {
     if (c < 0 || static_cast<int>(i % n) == c) m = std::max(m, error[i]);
   }
   return m;
+}
+
+std::string Table::texel_label(size_t texel) const {
+  std::string at = std::to_string(texel % width());
+  if (dimensions() > 1) at += ", " + std::to_string(texel / width() % height());
+  if (dimensions() > 2) at += ", " + std::to_string(texel / width() / height());
+  return at;
 }
 
 std::string Table::attribute(const std::string& key) const {

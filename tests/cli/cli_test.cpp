@@ -5,7 +5,10 @@
 
 #include "cli_support.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -205,6 +208,32 @@ TEST(Cli, DataPngIsUntaggedSixteenBitAndNeverAPreview) {
   EXPECT_NE(preview, png);
   EXPECT_EQ(static_cast<int>(preview[24]), 8) << "the preview stays an 8-bit picture";
   EXPECT_NE(run("preview " + (dir / "a" / "lut.exr").string() + " -o " + (dir / "x.png").string()).code, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, Ktx2FormatStoresTheTableInMoreComponentsThatDiffAndInspectSeeThrough) {
+  const fs::path dir = fresh_dir("ktx2_format_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string table = "[[table]]\nname = \"dfg\"\nkind = \"dfg\"\nsize = [16, 8]\nprecision = \"half\"\nformats = [\"ktx2\"]\n";
+  std::ofstream(dir / "rg.toml") << table;
+  std::ofstream(dir / "rgba.toml") << table << "ktx2_format = \"R16G16B16A16_SFLOAT\"\n";
+  for (const char* r : {"rg", "rgba"}) {
+    ASSERT_EQ(run("bake " + (dir / (std::string(r) + ".toml")).string() + " -q -o " + (dir / r).string()).code, 0);
+  }
+  const std::string rgba = read_file(dir / "rgba" / "dfg.ktx2"), rg = read_file(dir / "rg" / "dfg.ktx2");
+  uint32_t vk_format = 0;
+  std::memcpy(&vk_format, rgba.data() + 12, 4);
+  EXPECT_EQ(vk_format, 97u) << "VK_FORMAT_R16G16B16A16_SFLOAT";
+  std::memcpy(&vk_format, rg.data() + 12, 4);
+  EXPECT_EQ(vk_format, 83u) << "VK_FORMAT_R16G16_SFLOAT";
+  const Result inspect = run("inspect " + (dir / "rgba" / "dfg.ktx2").string());
+  EXPECT_NE(inspect.out.find("16x8, 2 channels, half, ktx2 in 4 components (ktx2_format)"), std::string::npos) << inspect.out;
+  const Result diff = run("diff " + (dir / "rg" / "dfg.ktx2").string() + " " + (dir / "rgba" / "dfg.ktx2").string() + " --ulps 0");
+  EXPECT_EQ(diff.code, 0) << "the same channels, bit for bit: " << diff.out;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -13,13 +13,32 @@ using namespace brdfbake::cli_test;
 
 namespace {
 
+/// The process id of a process that has ended.
+std::string ended_pid() {
+  const std::string printed = shell("sh -c 'echo $$'").out;
+  return printed.substr(0, printed.find('\n'));
+}
+
+/// The tables' size: under AddressSanitizer (scripts/sanitize) a bake is ~5x slower and one of
+/// 1/7 the texels is still long enough for every signal to land mid-bake.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BRDFBAKE_TEST_ASAN 1  // clang's spelling; GCC defines __SANITIZE_ADDRESS__
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(BRDFBAKE_TEST_ASAN)
+constexpr int size = 192;
+#else
+constexpr int size = 512;
+#endif
+
 class Interrupt : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     fs::create_directories(dir());
     std::ofstream r(recipe());
     for (int i = 0; i < 6; ++i) {  // ~0.3 s each on 2 cores: the signal lands mid-bake
-      r << "[[table]]\nname = \"t" << i << "\"\nkind = \"dfg\"\nsize = [512, 512]\nmethod = \"quadrature\"\n"
+      r << "[[table]]\nname = \"t" << i << "\"\nkind = \"dfg\"\nsize = [" << size << ", " << size << "]\nmethod = \"quadrature\"\n"
         << "formats = [\"exr\", \"ktx2\"]\n";
     }
     r.close();
@@ -90,22 +109,29 @@ TEST_F(Interrupt, SigkillLeavesOnlyAHiddenTemporaryThatTheNextBakeRemoves) {
     if (!t.empty()) temporaries = t;
     if (!temporaries.empty()) break;
   }
-  // Plant one if no kill landed inside a write, as a killed writer leaves it.
-  if (temporaries.empty()) std::ofstream(out / ".t0.brdfbake-tmp.1.exr") << "partial";
+  // Plant one if no kill landed inside a write, as a killed writer leaves it (named with the
+  // process id of a process that has ended).
+  if (temporaries.empty()) std::ofstream(out / (".t0.brdfbake-tmp." + ended_pid() + ".exr")) << "partial";
   ASSERT_EQ(run("bake " + recipe() + " -q -o " + out.string() + " --only t0").code, 0);
   EXPECT_TRUE(check_files(out, true).empty()) << "the next bake removed the temporaries";
 }
 
-TEST_F(Interrupt, TheSweepSparesTheTemporariesOfABakeStillRunning) {
-  const fs::path out = dir() / "out_live";
+TEST(TemporarySweep, SparesTheTemporariesOfABakeStillRunning) {
+  const fs::path dir = fresh_dir("sweep_" + std::to_string(getpid())), out = dir / "out";
   fs::create_directories(out);
+  const std::string recipe = (dir / "small.toml").string();
+  std::ofstream(recipe) << "[[table]]\nname = \"t0\"\nkind = \"dfg\"\nsize = [8, 8]\n";
   // This test's own process plays the live bake writing into the same directory.
-  const std::string live = ".t1.brdfbake-tmp." + std::to_string(getpid()) + ".exr", dead = ".t2.brdfbake-tmp.exr";
+  const std::string live = ".t1.brdfbake-tmp." + std::to_string(getpid()) + ".exr";
+  const std::string dead = ".t2.brdfbake-tmp." + ended_pid() + ".exr", unnumbered = ".t3.brdfbake-tmp.exr";
   std::ofstream(out / live) << "being written";
   std::ofstream(out / dead) << "left by a killed bake";
-  ASSERT_EQ(run("bake " + recipe() + " -q -o " + out.string() + " --only t0").code, 0);
+  std::ofstream(out / unnumbered) << "left by a killed bake of brdfbake 0.1.0 before temporaries carried process ids";
+  ASSERT_EQ(run("bake " + recipe + " -q -o " + out.string()).code, 0);
   EXPECT_TRUE(fs::exists(out / live)) << "a live bake's temporary was removed";
   EXPECT_FALSE(fs::exists(out / dead)) << "a dead bake's temporary remains";
+  EXPECT_FALSE(fs::exists(out / unnumbered)) << "an unnumbered temporary remains";
+  fs::remove_all(dir);
 }
 
 }  // namespace

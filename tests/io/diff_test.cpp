@@ -191,8 +191,8 @@ TEST_F(Diff, HostileExrHeadersAreRefusedBeforeOpenExrAllocates) {
   hostile("tall_window.exr", window + 12, std::string("\x00\x00\x00\x40", 4));  // yMax = 2^30: an offset table of 2^30 lines
   hostile("multipart.exr", 5, std::string("\x10", 1));
   const std::map<std::string, std::string> says{
-      {"huge_attribute.exr", "header attribute 'channels' claims 1879048192 bytes, but "},
-      {"negative_size.exr", "header attribute 'channels' claims -1 bytes"},
+      {"huge_attribute.exr", "not a readable EXR file (header attribute 'channels' claims 1879048192 bytes, but "},
+      {"negative_size.exr", "not a readable EXR file (header attribute 'channels' claims -1 bytes"},
       {"tall_window.exr", "not a readable EXR file"},
       {"multipart.exr", "a deep or multi-part EXR file is not a table"}};
   for (const auto& [name, message] : says) {

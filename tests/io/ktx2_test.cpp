@@ -204,6 +204,38 @@ TEST(Ktx2, ReadsBackTheTable) {
   }
 }
 
+// The recipe's ktx2_format: more components than channels, the extra ones 0 and named as padding.
+TEST(Ktx2, ComponentsBeyondTheChannelsArePaddingNamedAndZero) {
+  struct Case {
+    int channels, components;
+    Precision storage;
+    uint32_t vk_format;
+    std::string padding;
+  };
+  for (const Case& c : {Case{1, 2, Precision::half, 83, "G"}, Case{1, 4, Precision::float32, 109, "G, B, A"},
+                        Case{2, 4, Precision::half, 97, "B, A"}, Case{3, 4, Precision::float32, 109, "A"}}) {
+    SCOPED_TRACE(std::to_string(c.channels) + " in " + std::to_string(c.components));
+    Table t = sample_table({c.channels, c.storage, 2});
+    t.ktx2_components = c.components;
+    const Bytes b = encode_ktx2(t);
+    EXPECT_EQ(u32(b, vk_format), c.vk_format);
+    const auto kv = entries(b);
+    const auto pad = std::find_if(kv.begin(), kv.end(), [](const auto& e) { return e.first == "brdfbake:padding"; });
+    ASSERT_NE(pad, kv.end());
+    EXPECT_EQ(pad->second.substr(0, c.padding.size() + 1), c.padding + ":");
+    const uint32_t bytes = c.storage == Precision::half ? 2 : 4, texel = bytes * c.components;
+    for (int i = 0; i < 15; ++i) {
+      for (int k = c.channels; k < c.components; ++k) {
+        for (uint32_t j = 0; j < bytes; ++j) EXPECT_EQ(b[u64(b, level_offset) + texel * i + bytes * k + j], 0) << "texel " << i;
+      }
+    }
+    const Table r = decode_ktx2(b, "t.ktx2");
+    EXPECT_EQ(r.channel_count(), c.channels);
+    EXPECT_EQ(r.values, t.values);
+    EXPECT_EQ(encode_ktx2(r), b);
+  }
+}
+
 // What ktx-parse's write(read(file), {keepWriter: true}) shows for it, our reader shows for ours.
 TEST(Ktx2, EncodeOfDecodeReproducesTheBytes) {
   for (const Sample& s : all_samples()) {

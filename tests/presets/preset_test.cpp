@@ -34,7 +34,8 @@ Recipe preset(const std::string& name) {
 /// A random point of the table's own coordinates, on a lattice of n_d cells per axis: the centre
 /// of cell node[d], so that a texel-centre bake of that lattice has the point as a sample. (Cell
 /// centres never fall on mu = 0 or alpha = 0, where some kinds are singular: Ashikhmin's sheen is
-/// infinite at both.)
+/// infinite at both.) n_d <= 10, or <= 6 for 3-D tables, whose lattices are baked whole for one
+/// point at ~2 ms a texel (20 coordinates per axis, not 54: Cycles' test takes ~1/3 the time).
 struct Point {
   std::vector<int> node, nodes;  ///< per axis in (mu, roughness[, ior]) order
   double coordinate(int d) const { return (node[d] + 0.5) / nodes[d]; }
@@ -43,7 +44,7 @@ struct Point {
 Point random_point(std::mt19937& rng, int dims) {
   Point p;
   for (int d = 0; d < dims; ++d) {
-    const int n = std::uniform_int_distribution<int>(2, 10)(rng);
+    const int n = std::uniform_int_distribution<int>(2, dims == 3 ? 6 : 10)(rng);
     p.nodes.push_back(n);
     p.node.push_back(std::uniform_int_distribution<int>(0, n - 1)(rng));
   }

@@ -270,6 +270,29 @@ name = "cloth"
   }
 }
 
+TEST(Recipe, Ktx2FormatSetsTheComponentsAndThePrecision) {
+  const Recipe r = parse_recipe(R"([[table]]
+name = "dfg"
+kind = "dfg"
+size = [8, 8]
+formats = ["exr", "ktx2"]
+ktx2_format = "R16G16B16A16_SFLOAT"
+[[table]]
+name = "packed"
+size = [8, 8]
+formats = ["ktx2"]
+ktx2_format = "R32G32_SFLOAT"
+[[table.channel]]
+kind = "energy"
+channel = "E"
+)", "r.toml");
+  EXPECT_EQ(r.tables[0].ktx2_components, 4);
+  EXPECT_EQ(r.tables[0].precision, Precision::half);
+  EXPECT_EQ(r.tables[1].ktx2_components, 2);
+  EXPECT_EQ(r.tables[1].precision, Precision::float32);
+  EXPECT_EQ(parse_recipe(minimal, "r.toml").tables[0].ktx2_components, 0);
+}
+
 }  // namespace
 }  // namespace brdfbake
 

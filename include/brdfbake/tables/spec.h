@@ -83,6 +83,7 @@ struct TableSpec {
   DfgLayout layout = DfgLayout::scale_bias;
   Precision precision = Precision::float32;
   std::vector<Format> formats = {Format::exr};
+  int ktx2_components = 0;  ///< ktx2_format's components per texel (1, 2, 4); 0: by the channels
   Method method = Method::automatic;
   McSettings mc;           ///< for method = mc
   double tolerance = 0;    ///< absolute error budget for method = auto; 0: by precision

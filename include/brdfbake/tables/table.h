@@ -13,6 +13,10 @@ namespace brdfbake {
 /// Storage precision of a table's values in files.
 enum class Precision { half, float32 };
 
+/// `v` as a file stores it at precision `p`: rounded to the nearest float, or to the nearest half
+/// (through float, as the writers convert), and back.
+double stored_value(double v, Precision p);
+
 /// One channel of a table, in the order a shader reads them (.r, .g, ...).
 struct Channel {
   std::string name;     ///< short symbol: "A", "B", "E", "E_avg", "Lambda", "G1"
@@ -36,6 +40,9 @@ struct Table {
   std::vector<std::string> warnings;  ///< clamps and other departures the user must hear of
   double lookup_error = -1;  ///< size = "auto": the measured bilinear lookup error (-1: not measured)
   Precision storage = Precision::float32;  ///< how the writers store the values
+  /// KTX2 components per texel (1, 2 or 4; the ones past the channels hold 0); 0: the channels,
+  /// 3 padded to 4 (the recipe's ktx2_format)
+  int ktx2_components = 0;
 
   int width() const { return axes.empty() ? 0 : axes[0].size; }
   int height() const { return axes.size() > 1 ? axes[1].size : 1; }
@@ -55,6 +62,8 @@ struct Table {
   double max_error(int c = -1) const;
   /// The value of attribute `key`, or "" if absent.
   std::string attribute(const std::string& key) const;
+  /// Texel number `texel` (values[texel * channels]) as its coordinates "x[, y[, z]]".
+  std::string texel_label(size_t texel) const;
 };
 
 /// `s` on one line, for error messages that quote what a user or a file wrote: control

@@ -239,7 +239,9 @@ void prepare_output(const std::string& dir, const Recipe& recipe, const std::set
     for (Format f : spec.formats) check_replaceable(output_path(spec, f, dir));
   }
   for (const std::string& f : other_files) {
-    if (!f.empty()) check_replaceable(f);
+    if (f.empty()) continue;
+    check_replaceable(f);
+    check_writable_directory(std::filesystem::path(f).parent_path().empty() ? "." : std::filesystem::path(f).parent_path().string());
   }
 }
 
@@ -257,6 +259,8 @@ int run_bake(BakeOptions o, CLI::App* command) {
     for (const TableSpec& s : recipe.tables) found = found || s.name == name;
     if (!found) throw UsageError("--only " + name + ": no table of that name in " + o.recipe);
   }
+  if (command->get_option("--output")->count() > 0 && o.output_dir.empty()) throw UsageError("-o: the output directory must not be empty");
+  if (command->get_option("--report")->count() > 0 && o.report.empty()) throw UsageError("--report: the file name must not be empty");
   const std::string dir = o.output_dir.empty() ? recipe.output_dir : o.output_dir;
   const auto threads = thread_limit(o.threads);
   if (!o.check.empty() && !std::filesystem::is_directory(o.check)) {

@@ -5,10 +5,29 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <mutex>
+#include <numeric>
 #include <vector>
 
 namespace brdfbake {
+
+namespace {
+
+/// The stride of the order items run in: coprime with `count` and near count / golden ratio, so
+/// that the items done at any moment sample every part of the table alike, and the ETA drawn from
+/// them holds even where the cost varies along an axis (the smoothest rows of a glass table cost
+/// ten times the roughest). Each item writes only its own texels: the order changes no value.
+int64_t spread_stride(int count) {
+  if (count < 3) return 1;
+  int64_t s = std::max<int64_t>(1, std::llround(count * 0.6180339887498949));
+  while (std::gcd(s, int64_t{count}) != 1) ++s;
+  return s;
+}
+
+}  // namespace
 
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
                     const std::function<double(int)>& weight) {
@@ -17,11 +36,13 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   for (int i = 0; i < count; ++i) total += w[i] = weight ? weight(i) : 1.0;
   std::mutex lock;
   double done = 0;
+  const int64_t stride = spread_stride(count);
   tbb::parallel_for(
       tbb::blocked_range<int>(0, count, 1),
       [&](const tbb::blocked_range<int>& r) {
-        for (int i = r.begin(); i != r.end(); ++i) {
+        for (int k = r.begin(); k != r.end(); ++k) {
           if (stop_requested()) return;  // the remaining items are skipped; see below
+          const int i = static_cast<int>(k * stride % count);
           item(i);
           if (progress) {
             std::lock_guard<std::mutex> guard(lock);

@@ -94,7 +94,7 @@ void check_replaceable(const std::string& target) {
 void check_writable_directory(const std::string& dir) {
   const std::string probe = (fs::path(dir) / (".probe.brdfbake-tmp." + std::to_string(getpid()))).string();
   const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0) throw OutputError("cannot write into the output directory " + dir + ": " + std::strerror(errno));
+  if (fd < 0) throw OutputError("cannot write into the directory " + dir + ": " + std::strerror(errno));
   close(fd);
   std::remove(probe.c_str());
 }

@@ -18,6 +18,7 @@ namespace brdfbake {
 namespace {
 
 constexpr int min_size = 2, max_size = 4096, max_size_3d = 256;
+constexpr double min_lookup_tolerance = 2e-5;  ///< size = "auto" (see where it is checked)
 
 /// Edit distance, for "did you mean".
 size_t distance(const std::string& a, const std::string& b) {
@@ -395,6 +396,16 @@ class Reader {
       s.auto_precision = !t.get("precision");
       if (t.get("lookup_tolerance")) s.lookup_tolerance = positive(t, "lookup_tolerance", where);
       if (t.get("lookup_min_nov")) s.lookup_min_nov = positive(t, "lookup_min_nov", where);
+      // Below 2e-5 only tables over 2048 a side would do, and the search would bake a reference
+      // four times finer still (16385^2: 8 GiB and minutes): a size is the better way to ask.
+      if (s.lookup_tolerance < min_lookup_tolerance) {
+        fail(t.get("lookup_tolerance"), "key 'lookup_tolerance' in " + where + " is " + format_number(s.lookup_tolerance, 3) +
+                                            ", below " + format_number(min_lookup_tolerance) +
+                                            ", which tables of 2048 texels a side meet: give size = [N, N] instead");
+      }
+      if (s.lookup_min_nov >= 1) {
+        fail(t.get("lookup_min_nov"), "key 'lookup_min_nov' in " + where + " must be a NoV below 1 (it excludes NoV < lookup_min_nov)");
+      }
     } else {
       s.size = size(t, where, dims);
       for (const char* key : {"lookup_tolerance", "lookup_min_nov"}) {

@@ -34,7 +34,7 @@ struct Case {
   std::string recipe;  ///< written to bad.toml when not empty
   std::string args;    ///< with {recipe}, {out}, {dir} substituted
   Class cls;
-  std::string message;  ///< a part of the line
+  std::string message;  ///< a part of the line, with {out} and {dir} substituted
 };
 
 const std::string table = "[[table]]\nname = \"t\"\n";
@@ -55,6 +55,9 @@ std::vector<Case> cases() {
       {"NaN tolerance", dfg + "size = [8, 8]\ntolerance = nan\n", bake, Class::recipe, "must be a finite number > 0"},
       {"infinite tolerance", dfg + "size = [8, 8]\ntolerance = inf\n", bake, Class::recipe, "must be a finite number > 0"},
       {"NaN lookup tolerance", dfg + "size = \"auto\"\nlookup_tolerance = nan\n", bake, Class::recipe, "lookup_tolerance"},
+      {"unreachable lookup tolerance", dfg + "size = \"auto\"\nlookup_tolerance = 1e-30\n", bake, Class::recipe,
+       "key 'lookup_tolerance' in table 't' is 1e-30, below 2e-05, which tables of 2048 texels a side meet"},
+      {"lookup_min_nov above 1", dfg + "size = \"auto\"\nlookup_min_nov = 5\n", bake, Class::recipe, "must be a NoV below 1"},
       {"IOR <= 0", table + "kind = \"favg\"\nsize = [16]\nior = [0.0, 2.0]\n", bake, Class::recipe, "0 < lo < hi"},
       {"IOR NaN", table + "kind = \"favg\"\nsize = [16]\nior = [nan, 2.0]\n", bake, Class::recipe, "0 < lo < hi"},
       {"IOR reversed", table + "kind = \"favg\"\nsize = [16]\nior = [2.0, 1.5]\n", bake, Class::recipe, "0 < lo < hi"},
@@ -115,6 +118,9 @@ std::vector<Case> cases() {
       {"recipe and preset", dfg + "size = [8, 8]\n", bake + " --preset ue4", Class::usage, "not both"},
       {"preview named as data", "", "preview {out}/dfg.exr -o {dir}/x.png", Class::usage, "-o"},
       {"check against a missing directory", dfg + "size = [8, 8]\n", "bake {recipe} -q --check {dir}/none", Class::usage, "--check"},
+      {"empty -o", dfg + "size = [8, 8]\n", "bake {recipe} -q -o ''", Class::usage, "-o: the output directory must not be empty"},
+      {"report into a missing directory", dfg + "size = [8, 8]\n", bake + " --report {dir}/none/r.json", Class::output,
+       "cannot write into the directory {dir}/none: No such file or directory"},
       {"unwritable output directory", dfg + "size = [8, 8]\n", "bake {recipe} -q -o /proc/brdfbake", Class::output, "cannot"},
       // Files given to inspect, preview and diff.
       {"inspect a missing file", "", "inspect {dir}/missing.exr", Class::read, "cannot open the file"},
@@ -166,7 +172,8 @@ TEST(BadInput, EachExitsTwoWithOneLineOfItsClassAndLeavesTheOutputAlone) {
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_TRUE(has_class(r.out, c.cls)) << r.out;
-    EXPECT_NE(r.out.find(c.message), std::string::npos) << "wanted: " << c.message << "\ngot: " << r.out;
+    const std::string message = substituted(c.message, vars);
+    EXPECT_NE(r.out.find(message), std::string::npos) << "wanted: " << message << "\ngot: " << r.out;
     EXPECT_TRUE(snapshot(out) == before) << "the output directory changed";
   }
 }

@@ -2,7 +2,7 @@
 # KTX2 tests (owned by the KTX2 work), all named ktx2.*:
 #   ktx2.<Suite>.<Test>  GoogleTest (tests/io/ktx2_test.cpp): structure, round trip, bad files
 #   ktx2.npm_ci          fixture: installs ktx-parse (package-lock.json) in a copy under the build tree
-#   ktx2.samples         fixture: ktx2_samples writes the 18 sample files and expected.json
+#   ktx2.samples         fixture: ktx2_samples writes the 20 sample files and expected.json
 #   ktx2.ktx_parse       node reads them back with ktx-parse (check_ktx2.mjs)
 
 add_executable(ktx2_test ${PROJECT_SOURCE_DIR}/tests/io/ktx2_test.cpp)

@@ -33,7 +33,7 @@ function check(sample, bytes, version) {
     if (!isDeepStrictEqual(got, want)) problems.push(`${what}: got ${JSON.stringify(got)}, want ${JSON.stringify(want)}`);
   };
   const c = read(bytes);
-  const stored = sample.channels === 3 ? 4 : sample.channels;
+  const stored = sample.components; // the channels, 3 padded to 4, or as the recipe's ktx2_format says
   const typeSize = sample.precision === 'half' ? 2 : 4;
   const texelBytes = stored * typeSize;
   const [width, height = 0, depth = 0] = sample.size;
@@ -80,8 +80,9 @@ function check(sample, bytes, version) {
     if (!text.endsWith('\0')) problems.push(`${key}: value has no terminating NUL`);
     got[key] = text.replace(/\0$/, '');
   }
-  if (sample.channels === 3) {
-    if (!String(got['brdfbake:padding']).startsWith('A:')) problems.push(`brdfbake:padding: got ${got['brdfbake:padding']}, want "A: ..."`);
+  if (stored > sample.channels) { // the padded components, named: "A: ...", "G: ...", "B, A: ..."
+    const names = ['R', 'G', 'B', 'A'].slice(sample.channels, stored).join(', ');
+    if (!String(got['brdfbake:padding']).startsWith(`${names}:`)) problems.push(`brdfbake:padding: got ${got['brdfbake:padding']}, want "${names}: ..."`);
     delete got['brdfbake:padding'];
   }
   for (const key of new Set([...Object.keys(want), ...Object.keys(got)])) expect(`key ${key}`, got[key], want[key]);
@@ -126,4 +127,4 @@ for (const sample of expected.samples) {
   failed += problems.length ? 1 : 0;
 }
 console.log(`${expected.samples.length - failed} of ${expected.samples.length} files read back as written by ktx-parse`);
-process.exit(failed || expected.samples.length !== 18 ? 1 : 0);
+process.exit(failed || expected.samples.length !== 20 ? 1 : 0);

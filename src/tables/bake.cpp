@@ -68,22 +68,6 @@ double upper_bound(const TableSpec& spec, const std::string& channel) {
   }
 }
 
-/// Every value finite, >= 0 and within its bound (allowing its own error estimate), every
-/// estimate >= 0 (+inf: none): an InternalError naming the table, texel and value otherwise.
-void check_bounds(const Table& t, const TableSpec& spec) {
-  const int n = t.channel_count();
-  std::vector<double> bound(n);
-  // Monte Carlo values scatter past the bound by their noise, which their estimate states.
-  for (int c = 0; c < n; ++c) bound[c] = spec.method == Method::mc ? INFINITY : upper_bound(spec, t.channels[c].name);
-  for (size_t i = 0; i < t.values.size(); ++i) {
-    const double v = t.values[i], e = t.error[i];
-    const double top = bound[i % n] + (std::isfinite(e) ? e : 0) + 1e-12;
-    if (std::isfinite(v) && v >= 0 && v <= top && !std::isnan(e) && e >= 0) continue;
-    throw InternalError("table '" + t.name + "': channel " + t.channels[i % n].name + " at texel (" + t.texel_label(i / n) + ") is " +
-                        format_number(v) + " (error estimate " + format_number(e) + "), outside [0, " +
-                        format_number(bound[i % n]) + "]");
-  }
-}
 
 /// The engine layout keys the kind must honour through spec_mu_axis() / spec_roughness_axis():
 /// a kind that built its axes otherwise computed the plain grid, and the file would not say the truth.
@@ -117,6 +101,21 @@ Table transposed(const Table& t) {
 }
 
 }  // namespace
+
+void check_bounds(const Table& t, const TableSpec& spec) {
+  const int n = t.channel_count();
+  std::vector<double> bound(n);
+  // Monte Carlo values scatter past the bound by their noise, which their estimate states.
+  for (int c = 0; c < n; ++c) bound[c] = spec.method == Method::mc ? INFINITY : upper_bound(spec, t.channels[c].name);
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double v = t.values[i], e = t.error[i];
+    const double top = bound[i % n] + (std::isfinite(e) ? e : 0) + 1e-12;
+    if (std::isfinite(v) && v >= 0 && v <= top && !std::isnan(e) && e >= 0) continue;
+    throw InternalError("table '" + t.name + "': channel " + t.channels[i % n].name + " at texel (" + t.texel_label(i / n) + ") is " +
+                        format_number(v) + " (error estimate " + format_number(e) + "), outside [0, " +
+                        format_number(bound[i % n]) + "]");
+  }
+}
 
 /// method = "auto": the cheapest quadrature level whose measured error (on the DFG table) meets
 /// the tolerance, then up the ladder until the table's own estimate does. The chart

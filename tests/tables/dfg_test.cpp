@@ -108,6 +108,31 @@ TEST(Energy, GrazingViewRisesTowardsOne) {
   }
 }
 
+TEST(Tables, ABrokenValueIsAnInternalErrorNamingTableChannelTexelAndValue) {
+  TableSpec s = test::node_spec(TableKind::g1, {4, 3});
+  s.name = "masking";
+  const Table good = bake(s);
+  EXPECT_NO_THROW(check_bounds(good, s));
+  auto message = [&](int x, int y, int c, double v) -> std::string {
+    Table t = good;
+    t.at(x, y, c) = v;
+    try {
+      check_bounds(t, s);
+    } catch (const InternalError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const int lambda = 0, g1 = 1;
+  EXPECT_EQ(message(2, 1, g1, 1.5), "table 'masking': channel G1 at texel (2, 1) is 1.5 (error estimate " +
+                                        format_number(good.error[good.index(2, 1, 0, g1)]) + "), outside [0, 1]");
+  EXPECT_NE(message(3, 2, lambda, -0.25).find("channel Lambda at texel (3, 2) is -0.25"), std::string::npos);
+  EXPECT_NE(message(0, 0, g1, NAN).find("channel G1 at texel (0, 0) is nan"), std::string::npos) << message(0, 0, g1, NAN);
+  EXPECT_EQ(message(1, 1, lambda, 7.0), "accepted") << "Lambda has no upper bound";
+  s.method = Method::mc;
+  EXPECT_EQ(message(2, 1, g1, 1.0001), "accepted") << "Monte Carlo noise may pass the bound";
+}
+
 TEST(Tables, EveryModelBakesFiniteNonNegativeValuesIncludingTheEdges) {
   // bake() throws InternalError on a NaN, an infinity or a negative value.
   for (Grid g : {Grid::node, Grid::texel_center}) {

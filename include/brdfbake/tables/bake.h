@@ -15,8 +15,15 @@ struct InternalError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Bakes the table `spec` describes, timing the integration; throws InternalError if a value is
-/// not finite or is negative.
+/// Bakes the table `spec` describes, timing the integration; throws InternalError if a value
+/// breaks check_bounds.
 Table bake(const TableSpec& spec, const ProgressFn& progress = {});
+
+/// Every value finite, >= 0 and at most its quantity's bound (1 for albedos, A, B, F_avg, G1 and
+/// the Smith sheen; 1.1 for the renormalised Disney diffuse; none for Lambda and the fitted
+/// sheens; none for Monte Carlo values, whose noise their estimate states), allowing the value's
+/// own error estimate; every estimate >= 0. Otherwise an InternalError naming the table, the
+/// channel, the texel and the value.
+void check_bounds(const Table& t, const TableSpec& spec);
 
 }  // namespace brdfbake

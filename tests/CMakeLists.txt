@@ -32,6 +32,7 @@ brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp COST 1
 add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)
 brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
+target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 add_subdirectory(ktx)

@@ -163,9 +163,10 @@ Table read_exr(const std::string& path) {
     }
     std::vector<float> pixels(static_cast<size_t>(w * ht * n));
     Imf::FrameBuffer frame;
-    char* base = reinterpret_cast<char*>(pixels.data()) - (int64_t(dw.min.x) + int64_t(dw.min.y) * w) * n * sizeof(float);
+    // Slice::Make places the data window's origin (which may be negative) at pixels.data()
+    // without forming an out-of-range pointer (found by the EXR fuzzer under UBSan).
     for (int64_t c = 0; c < n; ++c) {
-      frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), sizeof(float) * n, sizeof(float) * n * w));
+      frame.insert(names[c], Imf::Slice::Make(Imf::FLOAT, pixels.data() + c, dw, sizeof(float) * n, sizeof(float) * n * w));
     }
     in.setFrameBuffer(frame);
     in.readPixels(dw.min.y, dw.max.y);

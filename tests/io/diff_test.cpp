@@ -6,6 +6,10 @@
 #include <map>
 
 #include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
 
 #include <bit>
 #include <cmath>
@@ -206,6 +210,29 @@ TEST_F(Diff, HostileExrHeadersAreRefusedBeforeOpenExrAllocates) {
       EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     }
   }
+}
+
+// A foreign EXR whose data window starts below (0, 0), as EXR allows: read in file order.
+TEST_F(Diff, ExrDataWindowsNeedNotStartAtTheOrigin) {
+  const Imath::Box2i window({-2, -3}, {1, -1});  // 4 x 3
+  Imf::Header header(window, window);
+  for (const char* c : {"R", "G"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+  std::vector<float> values(4 * 3 * 2);
+  for (size_t i = 0; i < values.size(); ++i) values[i] = 0.5f * static_cast<float>(i);
+  Imf::FrameBuffer frame;
+  for (int c = 0; c < 2; ++c) {
+    frame.insert(c ? "G" : "R", Imf::Slice::Make(Imf::FLOAT, values.data() + c, window, 2 * sizeof(float), 8 * sizeof(float)));
+  }
+  {
+    Imf::OutputFile out(path("offset.exr").c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(3);
+  }
+  const Table t = read_table(path("offset.exr"));
+  ASSERT_EQ(t.width(), 4);
+  ASSERT_EQ(t.height(), 3);
+  ASSERT_EQ(t.channel_count(), 2);
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(t.values[i], values[i]) << i;
 }
 
 TEST_F(Diff, ThreeDimensionalTablesRoundTripThroughExrAndKtx2) {

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <vector>
 
 #include "brdfbake/io/atomic_file.h"
@@ -88,6 +89,52 @@ bool read_header_string(std::istream& in, size_t limit, std::string& out) {
   return false;
 }
 
+uint32_t le32(const std::string& b, size_t at) {
+  uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = v << 8 | static_cast<uint8_t>(b[at + k]);
+  return v;
+}
+
+/// Whether OpenEXR 3.1 reads an attribute of `type` as exactly the `value` its size states. Some
+/// of its readers ignore the size (the fixed-size types, chlist, preview), so a value that
+/// disagrees with it desynchronises the rest of the header (found by the EXR fuzzer: a short
+/// chlist made a later string claim 1.9 GB); others allocate from sizes inside the value
+/// (stringvector, preview).
+bool value_matches_size(const std::string& type, const std::string& v) {
+  static const std::map<std::string, size_t> fixed{
+      {"box2i", 16}, {"box2f", 16}, {"compression", 1}, {"lineOrder", 1}, {"envmap", 1}, {"deepImageState", 1},
+      {"float", 4}, {"double", 8}, {"int", 4}, {"v2i", 8}, {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12},
+      {"v3d", 24}, {"m33f", 36}, {"m33d", 72}, {"m44f", 64}, {"m44d", 128}, {"rational", 8}, {"keycode", 28},
+      {"timecode", 8}, {"chromaticities", 32}, {"tiledesc", 9}};
+  if (const auto f = fixed.find(type); f != fixed.end()) return v.size() == f->second;
+  if (type == "chlist") {  // per channel: name, NUL, 16 bytes; then an empty name
+    for (size_t at = 0;;) {
+      const size_t nul = v.find('\0', at);
+      if (nul == std::string::npos || nul - at > 255) return false;
+      if (nul == at) return nul + 1 == v.size();
+      at = nul + 1 + 16;
+      if (at > v.size()) return false;
+    }
+  }
+  if (type == "preview") {  // width, height, then width x height RGBA bytes
+    if (v.size() < 8) return false;
+    const uint64_t w = le32(v, 0), h = le32(v, 4), pixels = (v.size() - 8) / 4;
+    return (h == 0 || w <= pixels / h) && 8 + 4 * w * h == v.size();
+  }
+  if (type == "stringvector") {  // int32 length, then the bytes, repeated
+    for (size_t at = 0; at < v.size();) {
+      if (v.size() - at < 4) return false;
+      const int32_t n = static_cast<int32_t>(le32(v, at));
+      at += 4;
+      if (n < 0 || static_cast<uint64_t>(n) > v.size() - at) return false;
+      at += static_cast<size_t>(n);
+    }
+    return true;
+  }
+  if (type == "floatvector") return v.size() % 4 == 0;
+  return type != "idmanifest";  // compressed, with sizes of its own: no part of a table
+}
+
 /// OpenEXR 3.1 allocates every header attribute at the size its file states before reading it,
 /// so a 2 kB file could make it allocate 2 GB (found by the EXR fuzzer). The header is walked here
 /// first (OpenEXR 2.0 file layout: magic, version, then name, type, int32 size, value ... and an
@@ -114,7 +161,12 @@ void check_exr_header(const std::string& path) {
       throw ReadError(one_line(path + ": not a readable EXR file (header attribute '" + name + "' claims " + std::to_string(size) +
                                " bytes, but " + std::to_string(left) + " are left in the file)"));
     }
-    in.seekg(size, std::ios::cur);
+    std::string value(static_cast<size_t>(size), '\0');  // at most the file's size
+    in.read(value.data(), size);
+    if (!value_matches_size(type, value)) {
+      throw ReadError(one_line(path + ": not a readable EXR file (header attribute '" + name + "' of type " + type +
+                               " does not hold the " + std::to_string(size) + " bytes its size says)"));
+    }
   }
 }
 

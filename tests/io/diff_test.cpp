@@ -194,11 +194,13 @@ TEST_F(Diff, HostileExrHeadersAreRefusedBeforeOpenExrAllocates) {
   hostile("negative_size.exr", channels_size, std::string("\xff\xff\xff\xff", 4));
   hostile("tall_window.exr", window + 12, std::string("\x00\x00\x00\x40", 4));  // yMax = 2^30: an offset table of 2^30 lines
   hostile("multipart.exr", 5, std::string("\x10", 1));
+  hostile("short_chlist.exr", channels_size, std::string("\x05\x00\x00\x00", 4));  // OpenEXR reads on past it
   const std::map<std::string, std::string> says{
       {"huge_attribute.exr", "not a readable EXR file (header attribute 'channels' claims 1879048192 bytes, but "},
       {"negative_size.exr", "not a readable EXR file (header attribute 'channels' claims -1 bytes"},
       {"tall_window.exr", "not a readable EXR file"},
-      {"multipart.exr", "a deep or multi-part EXR file is not a table"}};
+      {"multipart.exr", "a deep or multi-part EXR file is not a table"},
+      {"short_chlist.exr", "not a readable EXR file (header attribute 'channels' of type chlist does not hold the 5 bytes"}};
   for (const auto& [name, message] : says) {
     SCOPED_TRACE(name);
     try {

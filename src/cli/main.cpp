@@ -5,6 +5,7 @@
 
 #include <csignal>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -229,20 +230,19 @@ void check_table(const Table& t, const TableSpec& spec, const std::string& golde
 
 /// Before baking: the output directory exists and takes files, the temporaries of a killed bake
 /// are gone, and no file the bake would replace is read-only (found now, not after a long bake).
-void prepare_output(const std::string& dir, const Recipe& recipe, const std::set<std::string>& only,
-                    const std::vector<std::string>& other_files) {
+void prepare_output(const std::string& dir, const std::vector<const TableSpec*>& specs, const std::string& manifest,
+                    const std::string& report) {
   ensure_directory(dir);
   check_writable_directory(dir);
   remove_stale_temporaries(dir);
-  for (const TableSpec& spec : recipe.tables) {
-    if (!only.empty() && !only.count(spec.name)) continue;
-    for (Format f : spec.formats) check_replaceable(output_path(spec, f, dir));
+  for (const TableSpec* spec : specs) {
+    for (Format f : spec->formats) check_replaceable(output_path(*spec, f, dir));
   }
-  for (const std::string& f : other_files) {
-    if (f.empty()) continue;
-    check_replaceable(f);
-    check_writable_directory(std::filesystem::path(f).parent_path().empty() ? "." : std::filesystem::path(f).parent_path().string());
-  }
+  check_replaceable(manifest);
+  if (report.empty()) return;
+  check_replaceable(report);
+  const std::string report_dir = std::filesystem::path(report).parent_path().string();
+  check_writable_directory(report_dir.empty() ? "." : report_dir);
 }
 
 int run_bake(BakeOptions o, CLI::App* command) {
@@ -254,10 +254,13 @@ int run_bake(BakeOptions o, CLI::App* command) {
   }
   const Recipe recipe = load_recipe(o.recipe);
   const std::set<std::string> only(o.only.begin(), o.only.end());
+  std::vector<const TableSpec*> specs;  // the tables --only selects, or all of them
+  for (const TableSpec& s : recipe.tables) {
+    if (only.empty() || only.count(s.name)) specs.push_back(&s);
+  }
   for (const std::string& name : only) {
-    bool found = false;
-    for (const TableSpec& s : recipe.tables) found = found || s.name == name;
-    if (!found) throw UsageError("--only " + name + ": no table of that name in " + o.recipe);
+    const auto named = [&](const TableSpec* s) { return s->name == name; };
+    if (std::none_of(specs.begin(), specs.end(), named)) throw UsageError("--only " + name + ": no table of that name in " + o.recipe);
   }
   if (command->get_option("--output")->count() > 0 && o.output_dir.empty()) throw UsageError("-o: the output directory must not be empty");
   if (command->get_option("--report")->count() > 0 && o.report.empty()) throw UsageError("--report: the file name must not be empty");
@@ -269,16 +272,16 @@ int run_bake(BakeOptions o, CLI::App* command) {
   const bool checking = !o.check.empty();
   PathDiff check;
   const std::string manifest_path = (std::filesystem::path(dir) / "manifest.json").string();
-  if (!checking) prepare_output(dir, recipe, only, {manifest_path, o.report});
+  if (!checking) prepare_output(dir, specs, manifest_path, o.report);
   OutputBatch batch;  // every file appears at the end, together, or none does
   std::vector<TableReport> reports;
   std::vector<Table> tables;
   std::vector<ManifestTable> manifest;
-  tables.reserve(recipe.tables.size());
+  tables.reserve(specs.size());  // the manifest points into it
   {
     ProgressLine progress(!o.quiet);
-    for (const TableSpec& spec : recipe.tables) {
-      if (!only.empty() && !only.count(spec.name)) continue;
+    for (const TableSpec* s : specs) {
+      const TableSpec& spec = *s;
       tables.push_back(bake(spec, progress.reporter(spec.name)));
       const Table& table = tables.back();
       for (const std::string& w : table.warnings) std::cerr << "brdfbake bake: warning: table '" << table.name << "': " << w << "\n";

@@ -43,8 +43,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   if (current_batch) {
-    check_replaceable(target_);
-    current_batch->pending_.push_back({temp_, target_});
+    current_batch->pending_.push_back({temp_, target_});  // checked and renamed by its commit()
   } else {
     rename_into_place(temp_, target_);
   }

@@ -139,7 +139,8 @@ bool value_matches_size(const std::string& type, const std::string& v) {
 /// so a 2 kB file could make it allocate 2 GB (found by the EXR fuzzer). The header is walked here
 /// first (OpenEXR 2.0 file layout: magic, version, then name, type, int32 size, value ... and an
 /// empty name) and each size checked against the bytes the file has left.
-void check_exr_header(const std::string& path) {
+/// Returns the file's size.
+uint64_t check_exr_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const uint64_t file_bytes = std::filesystem::file_size(path);
   uint8_t start[8] = {};
@@ -150,7 +151,7 @@ void check_exr_header(const std::string& path) {
   std::string name, type;
   for (int count = 0;; ++count) {
     if (!read_header_string(in, longest, name)) throw ReadError(path + ": not a readable EXR file (malformed header)");
-    if (name.empty()) return;
+    if (name.empty()) return file_bytes;
     uint8_t size_bytes[4];
     if (!read_header_string(in, longest, type) || !in.read(reinterpret_cast<char*>(size_bytes), 4) || count > 4096) {
       throw ReadError(one_line(path + ": not a readable EXR file (malformed header attribute '" + name + "')"));
@@ -182,7 +183,7 @@ Table read_exr(const std::string& path) {
   // above any table (2-D at most 4096 wide, 3-D stacked 256 x 65536).
   Imf::Header::setMaxImageSize(1 << 16, 1 << 16);
   Imf::Header::setMaxTileSize(1 << 12, 1 << 12);
-  check_exr_header(path);
+  const uint64_t file_bytes = check_exr_header(path);
   try {
     Imf::InputFile in(path.c_str());
     const Imf::Header& h = in.header();
@@ -204,10 +205,9 @@ Table read_exr(const std::string& path) {
     // at most ~1000x): refused before allocating, so a 2 kB file cannot ask for 2 GiB.
     // In double: the product of three header fields cannot overflow there.
     const double claimed = double(std::max<int64_t>(w, 0)) * double(std::max<int64_t>(ht, 0)) * double(n) * sizeof(float);
-    const double file_bytes = double(std::filesystem::file_size(path));
-    if (claimed > 2048 * file_bytes + double(1 << 20)) {
+    if (claimed > 2048 * double(file_bytes) + double(1 << 20)) {
       throw ReadError(path + ": its header claims " + format_number(claimed, 3) + " bytes of values, more than its " +
-                      format_number(file_bytes) + " bytes can hold");
+                      format_number(double(file_bytes)) + " bytes can hold");
     }
     if (w < 1 || ht < 1 || n < 1 || claimed > double(max_table_bytes)) {
       throw ReadError(path + ": " + std::to_string(w) + "x" + std::to_string(ht) + " with " + std::to_string(n) +

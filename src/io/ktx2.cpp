@@ -53,6 +53,19 @@ constexpr TexelFormat formats[] = {
     {103, "VK_FORMAT_R32G32_SFLOAT", 2, 4}, {109, "VK_FORMAT_R32G32B32A32_SFLOAT", 4, 4},
 };
 
+}  // namespace
+
+std::vector<Ktx2Format> ktx2_formats() {
+  std::vector<Ktx2Format> out;
+  for (const TexelFormat& f : formats) {
+    out.push_back({std::string(f.name).substr(std::string("VK_FORMAT_").size()), f.channels,
+                   f.type_size == 2 ? Precision::half : Precision::float32});
+  }
+  return out;
+}
+
+namespace {
+
 /// The components per texel: as the recipe's ktx2_format says, else the channels (3 padded to 4).
 int components_of(const Table& t) {
   if (t.ktx2_components >= t.channel_count()) return t.ktx2_components;

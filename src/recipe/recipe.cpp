@@ -2,7 +2,6 @@
 #include "brdfbake/recipe/recipe.h"
 
 #include <algorithm>
-#include <array>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -11,6 +10,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "brdfbake/io/ktx2.h"
 #include "brdfbake/tables/combine.h"
 
 namespace brdfbake {
@@ -290,19 +290,21 @@ class Reader {
   void ktx2_format(const toml::table& t, TableSpec& s, int channels, const std::string& where) const {
     const toml::node* n = t.get("ktx2_format");
     if (!n) return;
-    const std::vector<std::string> names{"R16_SFLOAT", "R16G16_SFLOAT", "R16G16B16A16_SFLOAT",
-                                         "R32_SFLOAT", "R32G32_SFLOAT", "R32G32B32A32_SFLOAT"};
-    const int i = choice(t, "ktx2_format", names, 0, where);
-    const int components = std::array{1, 2, 4}[i % 3];
-    const Precision precision = i < 3 ? Precision::half : Precision::float32;
-    const std::string key = "key 'ktx2_format' in " + where + " is " + names[i];
+    const std::vector<Ktx2Format> known = ktx2_formats();
+    std::vector<std::string> names;
+    for (const Ktx2Format& f : known) names.push_back(f.name);
+    const Ktx2Format& format = known[choice(t, "ktx2_format", names, 0, where)];
+    const int components = format.components;
+    const Precision precision = format.precision;
+    const std::string key = "key 'ktx2_format' in " + where + " is " + format.name;
     if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) fail(n, key + ", but 'formats' does not list \"ktx2\"");
     if (components < channels) {
       fail(n, key + ": it holds " + std::to_string(components) + " channel" + (components > 1 ? "s" : "") + ", the table has " +
                   std::to_string(channels));
     }
     if (t.get("precision") && s.precision != precision) {
-      fail(n, key + ": its components are " + (i < 3 ? "16" : "32") + "-bit floats, but precision = \"" + name(s.precision) + "\"");
+      fail(n, key + ": its components are " + (precision == Precision::half ? "16" : "32") + "-bit floats, but precision = \"" +
+                  name(s.precision) + "\"");
     }
     s.precision = precision, s.auto_precision = false, s.ktx2_components = components;
   }

@@ -26,8 +26,8 @@ class AtomicFile {
 
   const std::string& temp_path() const { return temp_; }
   const std::string& target() const { return target_; }
-  /// Renames the temporary over the target (or hands it to the current OutputBatch); throws
-  /// OutputError on failure, and for a read-only target.
+  /// Renames the temporary over the target (or hands it to the current OutputBatch, which does
+  /// so in its commit()); throws OutputError on failure, and for a read-only target.
   void commit();
 
  private:

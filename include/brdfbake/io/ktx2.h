@@ -14,6 +14,17 @@ namespace brdfbake {
 /// R16/R16G16/R16G16B16A16 for half storage, R32/R32G32/R32G32B32A32 for float.
 std::vector<uint8_t> encode_ktx2(const Table& t);
 
+/// A format the writer stores: its Vulkan name without "VK_FORMAT_" (the recipe's ktx2_format),
+/// its components per texel and their precision.
+struct Ktx2Format {
+  std::string name;
+  int components;
+  Precision precision;
+};
+
+/// Every format encode_ktx2 can write.
+std::vector<Ktx2Format> ktx2_formats();
+
 /// Writes encode_ktx2(t) to `path` atomically; throws OutputError if it cannot.
 void write_ktx2(const Table& t, const std::string& path);
 

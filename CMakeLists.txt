@@ -78,7 +78,8 @@ configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
 
-add_executable(brdfbake src/cli/main.cpp)
+add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_command.cpp src/cli/chart_command.cpp
+  src/cli/file_commands.cpp)
 target_link_libraries(brdfbake PRIVATE brdfbake_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -33,7 +33,8 @@ add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)
 brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
 target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
-brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp COST 10)
+brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp
+              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 add_subdirectory(ktx)
 add_subdirectory(preview)

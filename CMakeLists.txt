@@ -53,6 +53,7 @@ add_library(brdfbake_core
   src/recipe/recipe.cpp
   src/chart/tradeoff.cpp
   src/io/atomic_file.cpp
+  src/io/output_dir.cpp
   src/io/description.cpp
   src/io/exr.cpp
   src/io/ktx2.cpp
@@ -60,10 +61,12 @@ add_library(brdfbake_core
   src/io/preview.cpp
   src/io/data_png.cpp
   src/io/reader.cpp
+  src/io/input_file.cpp
   src/io/sha256.cpp
   src/io/manifest.cpp
   src/io/inspect.cpp
   src/io/diff.cpp
+  src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp
 )
@@ -79,7 +82,7 @@ configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
 
 add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_command.cpp src/cli/chart_command.cpp
-  src/cli/file_commands.cpp)
+  src/cli/file_commands.cpp src/cli/progress.cpp)
 target_link_libraries(brdfbake PRIVATE brdfbake_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -107,7 +110,10 @@ install(TARGETS brdfbake_core brdfbake EXPORT brdfbakeTargets)
 install(DIRECTORY include/brdfbake DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brdfbake)
 install(DIRECTORY configs/ DESTINATION ${BRDFBAKE_INSTALL_DATADIR})
+# An installed binary finds these beside itself (PREFIX/bin/../share/brdfbake): default.toml when
+# the current directory has no configs/default.toml, presets/, ocio/ and scripts/chart.py.
 install(FILES scripts/chart.py DESTINATION ${BRDFBAKE_INSTALL_DATADIR}/scripts)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT brdfbakeTargets NAMESPACE brdfbake:: DESTINATION ${BRDFBAKE_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/brdfbakeConfig.cmake.in ${PROJECT_BINARY_DIR}/brdfbakeConfig.cmake
   INSTALL_DESTINATION ${BRDFBAKE_INSTALL_CMAKEDIR} PATH_VARS BRDFBAKE_INSTALL_DATADIR)

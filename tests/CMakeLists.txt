@@ -36,6 +36,12 @@ target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EX
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp
               cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
+target_link_libraries(cli_test PRIVATE PkgConfig::OPENEXR)  # gate_test writes a third-party EXR
+# LD_PRELOADed by the interrupt tests: logs fsync and rename, raises a signal at the first rename.
+add_library(syscall_shim MODULE cli/syscall_shim.cpp)
+target_link_libraries(syscall_shim PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(cli_test PRIVATE BRDFBAKE_SYSCALL_SHIM="$<TARGET_FILE:syscall_shim>")
+add_dependencies(cli_test syscall_shim)
 add_subdirectory(ktx)
 add_subdirectory(preview)
 

@@ -4,16 +4,21 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <set>
 
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
+#include "brdfbake/io/check.h"
 #include "brdfbake/io/manifest.h"
+#include "brdfbake/io/output_dir.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/report.h"
 #include "brdfbake/io/writer.h"
@@ -21,103 +26,125 @@
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
 #include "commands.h"
+#include "progress.h"
 
 namespace brdfbake::cli {
 
 namespace {
 
-/// A duration as a person reads it: "42 s", "7 min 05 s", "52 h 38 min".
-std::string human_duration(double seconds) {
-  const long s = std::lround(seconds);
-  char buf[48];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%ld s", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ld h %02ld min", s / 3600, s / 60 % 60);
-  return buf;
-}
-
-/// The progress line on stderr: only on a terminal, only once a table has baked for a second.
-/// The ETA is the table's own: its elapsed time scaled by the fraction still to do.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
-  ~ProgressLine() {
-    if (shown_) std::fputs("\n", stderr);
-  }
-  ProgressFn reporter(const std::string& table) {
-    if (!enabled_) return {};
-    const auto start = std::chrono::steady_clock::now();
-    return [this, table, start, last = 0.0](double fraction) mutable {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (t < 1.0 || (t - last < 0.1 && fraction < 1)) return;
-      last = t;
-      shown_ = true;
-      const std::string eta = fraction > 0 ? "about " + human_duration(t * (1 - fraction) / fraction) + " to go" : "";
-      std::fprintf(stderr, "\rbrdfbake: %s %*.*f%%  %s, %s   ", table.c_str(), 6, fraction < 0.01 ? 3 : 1, 100 * fraction,
-                   human_duration(t).c_str(), eta.c_str());
-      std::fflush(stderr);
-    };
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-};
-
-/// `--preset list`: the names, one a line, with the first line of each preset's comment.
+/// `--preset list`: the names, one a line, each followed (in one aligned column) by the first line
+/// of the preset's comment.
 int list_presets(const std::vector<std::string>& dirs) {
-  for (const std::string& name : preset_names(dirs)) {
+  const std::vector<std::string> names = preset_names(dirs);
+  size_t width = 0;
+  for (const std::string& name : names) width = std::max(width, name.size());
+  for (const std::string& name : names) {
     std::ifstream in(preset_path(name, dirs));
     std::string line;
     std::getline(in, line);
-    std::cout << name << (line.rfind("# ", 0) == 0 ? "  " + line.substr(2) : "") << "\n";
+    const std::string what = line.rfind("# ", 0) == 0 ? line.substr(2) : "";
+    std::cout << (what.empty() ? name : name + std::string(width - name.size() + 2, ' ') + what) << "\n";
   }
   return 0;
 }
 
-/// bake --check DIR: each table file the recipe would write (EXR, KTX2) against DIR's copy.
-void check_table(const Table& t, const TableSpec& spec, const std::string& golden_dir, const DiffTolerance& tol, PathDiff& out) {
-  const Table stored = as_stored(t);  // what the files would hold
-  for (Format f : spec.formats) {
-    if (f != Format::exr && f != Format::ktx2) continue;
-    const std::string name = spec.name + extension(f);
-    const std::string golden = (std::filesystem::path(golden_dir) / name).string();
-    if (!std::filesystem::exists(golden)) {
-      out.one_sided.push_back("only in the bake: " + name + " (no " + golden + ")");
-      continue;
-    }
-    TableDiff d = diff_tables(read_table(golden), stored, tol);
-    d.golden = golden, d.candidate = "the bake's " + name;
-    out.tables.push_back(std::move(d));
+/// What a bake will write, and what writes each: the tables' files, the manifest, the report.
+std::vector<PlannedFile> planned_files(const std::string& dir, const std::vector<const TableSpec*>& specs,
+                                       const std::string& manifest, const std::string& report) {
+  std::vector<PlannedFile> files;
+  for (const TableSpec* spec : specs) {
+    for (Format f : spec->formats) files.push_back({output_path(*spec, f, dir), "table '" + spec->name + "' (" + name(f) + ")"});
   }
+  files.push_back({manifest, "the manifest"});
+  if (!report.empty()) files.push_back({report, "--report"});
+  return files;
 }
 
-/// Before baking: the output directory exists and takes files, the temporaries of a killed bake
-/// are gone, and no file the bake would replace is read-only (found now, not after a long bake).
-void prepare_output(const std::string& dir, const std::vector<const TableSpec*>& specs, const std::string& manifest,
-                    const std::string& report) {
+bool makes_preview(const TableSpec* spec) { return std::count(spec->formats.begin(), spec->formats.end(), Format::png) > 0; }
+
+/// Every precondition of the writing, checked before baking (found now, not after a long bake):
+/// no two outputs are one file, the previews' colour config, display and view exist, and no file
+/// the bake would replace is read-only, a link or named too long (all before anything is created);
+/// then the output directory exists, is locked for this bake until the commit and takes files;
+/// last, with the lock held, the temporaries of a killed bake are removed.
+std::unique_ptr<DirectoryLock> prepare_output(const std::string& dir, const std::vector<const TableSpec*>& specs,
+                                              const std::string& manifest, const std::string& report,
+                                              const PreviewOptions& preview) {
+  const std::vector<PlannedFile> files = planned_files(dir, specs, manifest, report);
+  check_distinct(files);
+  if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(preview);
+  for (const PlannedFile& f : files) check_replaceable(f.path);  // again at the commit
   ensure_directory(dir);
+  auto lock = std::make_unique<DirectoryLock>(dir);
   check_writable_directory(dir);
-  remove_stale_temporaries(dir);
-  for (const TableSpec* spec : specs) {
-    for (Format f : spec->formats) check_replaceable(output_path(*spec, f, dir));
+  if (!report.empty()) {
+    const std::string report_dir = std::filesystem::path(report).parent_path().string();
+    check_writable_directory(report_dir.empty() ? "." : report_dir);
   }
-  check_replaceable(manifest);
-  if (report.empty()) return;
-  check_replaceable(report);
-  const std::string report_dir = std::filesystem::path(report).parent_path().string();
+  remove_stale_temporaries(dir);
+  return lock;
+}
+
+/// bake --check: what must hold before baking. The previews' colour config (previews are compared
+/// byte for byte); a --report FILE is writable and none of the golden files (it would replace one).
+void prepare_check(const BakeOptions& o, const std::vector<const TableSpec*>& specs) {
+  if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(o.preview);
+  if (o.report.empty()) return;
+  std::error_code ec;
+  const std::filesystem::path report = std::filesystem::weakly_canonical(o.report, ec);
+  for (const TableSpec* spec : specs) {
+    for (Format f : spec->formats) {
+      const std::string golden = output_path(*spec, f, o.check);
+      if (!ec && report == std::filesystem::weakly_canonical(golden, ec)) {
+        throw UsageError("--report " + o.report + ": is the golden file " + golden + " that --check compares");
+      }
+    }
+  }
+  check_replaceable(o.report);
+  const std::string report_dir = std::filesystem::path(o.report).parent_path().string();
   check_writable_directory(report_dir.empty() ? "." : report_dir);
+}
+
+/// bake --check: the comparison on stdout and, with --report FILE, as JSON in FILE; 0 equal, 1 different.
+int finish_check(const PathDiff& check, const BakeOptions& o, OutputBatch& batch) {
+  require_comparison(check, o.check);
+  if (!o.report.empty()) {
+    write_text_file(o.report, diff_json(check).dump(2) + "\n");
+    throw_if_stopped();
+    batch.commit();
+  }
+  return report_diff(check, false);
+}
+
+/// The summary on stdout; a stdout that cannot take it (a full disk, /dev/full) is an error.
+void print_summary(const std::string& text) {
+  std::cout << text << std::flush;
+  if (!std::cout) throw OutputError(std::string("cannot write the summary to standard output: ") + std::strerror(errno));
+}
+
+/// The recipe a bake reads: RECIPE as given, the preset, or, for an installed binary run where
+/// there is no configs/default.toml, its PREFIX/share/brdfbake/default.toml (and it says so).
+RecipeSource chosen_recipe(const BakeOptions& o, CLI::App* command) {
+  const bool given = command->get_option("recipe")->count() > 0;
+  if (!o.preset.empty()) {
+    if (given) throw UsageError("give a recipe or --preset, not both");
+    return {preset_path(o.preset, preset_directories(executable_path())), o.preset, false};
+  }
+  std::error_code ec;
+  if (given || std::filesystem::exists(o.recipe, ec)) return {o.recipe, "", false};
+  const std::string installed = installed_data_directory(executable_path());
+  const std::string fallback = installed + "/default.toml";
+  if (installed.empty() || !std::filesystem::is_regular_file(fallback, ec)) return {o.recipe, "", false};
+  if (!o.quiet) std::cerr << "brdfbake bake: no " << o.recipe << " here; baking the installed " << fallback << "\n";
+  return {fallback, "", true};
 }
 
 }  // namespace
 
 int run_bake(BakeOptions o, CLI::App* command) {
-  if (!o.preset.empty()) {
-    const auto dirs = preset_directories(executable_path());
-    if (o.preset == "list") return list_presets(dirs);
-    if (command->get_option("recipe")->count() > 0) throw UsageError("give a recipe or --preset, not both");
-    o.recipe = preset_path(o.preset, dirs);
-  }
+  if (o.preset == "list") return list_presets(preset_directories(executable_path()));
+  const RecipeSource source = chosen_recipe(o, command);
+  o.recipe = source.file;
   const Recipe recipe = load_recipe(o.recipe);
   const std::set<std::string> only(o.only.begin(), o.only.end());
   std::vector<const TableSpec*> specs;  // the tables --only selects, or all of them
@@ -138,30 +165,34 @@ int run_bake(BakeOptions o, CLI::App* command) {
   const bool checking = !o.check.empty();
   PathDiff check;
   const std::string manifest_path = (std::filesystem::path(dir) / "manifest.json").string();
-  if (!checking) prepare_output(dir, specs, manifest_path, o.report);
+  if (checking) prepare_check(o, specs);
+  const auto lock = checking ? nullptr : prepare_output(dir, specs, manifest_path, o.report, o.preview);
   OutputBatch batch;  // every file appears at the end, together, or none does
   std::vector<TableReport> reports;
   std::vector<Table> tables;
   std::vector<ManifestTable> manifest;
   tables.reserve(specs.size());  // the manifest points into it
   {
-    ProgressLine progress(!o.quiet);
+    ProgressLine progress(!o.quiet, checking ? "comparing" : "writing");
     for (const TableSpec* s : specs) {
       const TableSpec& spec = *s;
-      tables.push_back(bake(spec, progress.reporter(spec.name)));
+      tables.push_back(bake_with_progress(spec, progress));
       const Table& table = tables.back();
       for (const std::string& w : table.warnings) std::cerr << "brdfbake bake: warning: table '" << table.name << "': " << w << "\n";
-      if (checking) check_table(table, spec, o.check, o.tolerance, check);
-      else manifest.push_back({&table, &spec, write_table(table, spec, dir, o.preview)});
+      if (checking) check_table(table, spec, o.check, o.tolerance, o.preview, check);
+      else manifest.push_back({&table, &spec, write_table_into(table, spec, dir, o.preview)});
       reports.push_back(report_of(table));
     }
   }
-  if (checking) return report_diff(check, false);
-  write_text_file(manifest_path, manifest_json(o.recipe, dir, manifest));
+  if (checking) return finish_check(check, o, batch);
+  lock->check_in_place();  // the manifest reads the temporaries back: they must still be there
+  write_text_file(manifest_path, manifest_json(source, dir, manifest));
   if (!o.report.empty()) write_text_file(o.report, report_json(reports));
   throw_if_stopped();
+  if (!o.quiet) print_summary(summary_text(reports, dir));  // before the commit: a stdout that fails changes nothing
+  lock->check_in_place();
   batch.commit();
-  if (!o.quiet) std::cout << summary_text(reports);
+  throw_if_stopped();  // a signal during the commit: the renames ran on, every file is new; still 130/143
   return 0;
 }
 

@@ -1,19 +1,79 @@
 // SPDX-License-Identifier: MIT
 // `brdfbake chart`: speed against accuracy for every method, as CSV and (python3) a plot.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "brdfbake/chart/tradeoff.h"
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
+#include "brdfbake/recipe/presets.h"
 #include "commands.h"
+
+extern char** environ;
 
 namespace brdfbake::cli {
 
 std::unique_ptr<tbb::global_control> thread_limit(int threads) {
-  if (threads < 0) throw UsageError("-j must be >= 1");
+  if (threads < 0) throw UsageError("-j " + std::to_string(threads) + ": the thread count must be 0 (all cores) or more");
   if (threads == 0) return nullptr;
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 }
+
+namespace {
+
+/// The script that draws the chart: $BRDFBAKE_CHART_SCRIPT, else an installed binary's own
+/// PREFIX/share/brdfbake/scripts/chart.py, else the source tree's (a build-tree binary).
+std::string chart_script() {
+  const char* env = std::getenv("BRDFBAKE_CHART_SCRIPT");
+  if (env && *env) return env;
+  const std::string installed = installed_data_directory(executable_path());
+  if (!installed.empty()) return installed + "/scripts/chart.py";
+  return BRDFBAKE_CHART_SCRIPT;
+}
+
+/// Debian's own interpreter, where apt installs matplotlib, even if another python3 comes first.
+std::string python() { return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3"; }
+
+/// What `argv` (searched in PATH, no shell: every argument reaches the program as it is) ended
+/// with: "" for exit 0, else what went wrong. A stop request (SIGINT, SIGTERM) is passed on to
+/// the program, and then thrown as Interrupted once it has ended.
+std::string run_program(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  if (const int e = posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ); e != 0) {
+    return "cannot start " + argv[0] + ": " + std::strerror(e);
+  }
+  int status = 0;
+  bool passed_on = false;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) return std::string("waiting for ") + argv[0] + ": " + std::strerror(errno);
+    if (stop_requested() && !passed_on) {
+      kill(pid, stop_requested());
+      passed_on = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  throw_if_stopped();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  return WIFEXITED(status) ? argv[0] + " exited with " + std::to_string(WEXITSTATUS(status))
+                           : argv[0] + " was killed by signal " + std::to_string(WTERMSIG(status));
+}
+
+}  // namespace
 
 int run_chart(const ChartCommand& o) {
   const auto threads = thread_limit(o.threads);
@@ -27,13 +87,10 @@ int run_chart(const ChartCommand& o) {
   for (const ErrorMap& m : r.maps) write_text_file(o.output_dir + "/" + file_stem(m) + ".csv", error_map_csv(m));
   std::cout << tradeoff_summary(r.points) << "\n" << r.comparison;
   if (!o.plot) return 0;
-  const char* env = std::getenv("BRDFBAKE_CHART_SCRIPT");
-  const std::string script = env && *env ? env : BRDFBAKE_CHART_SCRIPT;
-  // Debian's own interpreter, where apt installs matplotlib, even if another python3 comes first.
-  const std::string python = std::system("test -x /usr/bin/python3") == 0 ? "/usr/bin/python3" : "python3";
-  const std::string command = python + " '" + script + "' '" + o.output_dir + "'";
-  if (std::system(command.c_str()) != 0) {
-    throw UsageError("drawing the chart failed (" + command + "): python3 with matplotlib is needed; the CSV is in " +
+  const std::vector<std::string> command = {python(), chart_script(), o.output_dir};
+  if (!o.quiet) std::cerr << "brdfbake chart: drawing with " << command[0] << " " << command[1] << "\n";
+  if (const std::string failed = run_program(command); !failed.empty()) {
+    throw UsageError("drawing the chart failed (" + failed + "): python3 with matplotlib is needed; the CSV is in " +
                      o.output_dir);
   }
   if (!o.quiet) std::cerr << "brdfbake chart: wrote " << o.output_dir << "/tradeoff.{csv,png,svg} and heatmaps\n";

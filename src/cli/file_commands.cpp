@@ -10,8 +10,9 @@
 namespace brdfbake::cli {
 
 int run_inspect(const InspectOptions& o) {
-  const Table t = read_table(o.file);
-  const std::string format = file_format(o.file);
+  ReadFacts facts;  // the format as read: a pipe (inspect /dev/stdin) cannot be read again
+  const Table t = read_table(o.file, &facts);
+  const std::string& format = facts.format;
   std::cout << (o.json ? inspect_json(t, o.file, format) : inspect_text(t, o.file, format));
   return 0;
 }

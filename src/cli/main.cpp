@@ -2,17 +2,63 @@
 // brdfbake's command line: CLI11 fills the options and calls the verbs (commands.h). No globals.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <iostream>
 
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
+#include "brdfbake/io/input_file.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/version.h"
 #include "commands.h"
 
 using namespace brdfbake::cli;
+
+namespace {
+
+/// "unknown command 'bakee'; did you mean 'bake'?" when the first argument is a word that names
+/// no command (CLI11 would say only "A subcommand is required"), else "".
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return "";
+  const std::string word = argv[1];
+  std::string closest, all;
+  size_t best = std::string::npos;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
+    const std::string& name = c->get_name();
+    if (name == word) return "";
+    all += (all.empty() ? "" : ", ") + name;
+    if (const size_t d = brdfbake::edit_distance(word, name); d < best) best = d, closest = name;
+  }
+  // A suggestion only where it is plausibly a typo: within a third of the word's letters (at least 2).
+  const bool close = best <= std::max<size_t>(2, word.size() / 3);
+  return "unknown command '" + brdfbake::one_line(word) + "'" + (close ? "; did you mean '" + closest + "'?" : "") +
+         " (commands: " + all + "; see brdfbake --help)";
+}
+
+}  // namespace
+
+namespace {
+
+/// SIGINT / SIGTERM are recorded (integrate/cancel.h) and the work loops stop at their next check.
+/// sigaction without SA_RESTART (std::signal restarts): a blocking open, read or poll (a FIFO, a
+/// pipe, a terminal) returns EINTR, so the reader sees the stop instead of waiting on.
+void catch_stop_signals() {
+  struct sigaction stop {};
+  stop.sa_handler = [](int s) { brdfbake::request_stop(s); };
+  sigemptyset(&stop.sa_mask);
+  stop.sa_flags = 0;
+  for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &stop, nullptr);
+}
+
+/// Bad input of any kind (recipe, option, file, output): one line, exit code 2.
+int bad_input(const std::string& verb, const std::exception& e) {
+  std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"brdfbake: bakes BRDF lookup tables (split-sum DFG, energy compensation, Smith masking)"};
@@ -24,8 +70,11 @@ int main(int argc, char** argv) {
   bake->add_option("--preset", bake_options.preset, "Bake the engine preset NAME (configs/presets/NAME.toml); 'list' lists them")
       ->type_name("NAME");
   bake->add_option("-o,--output", bake_options.output_dir, "Output directory (overrides the recipe's [output] dir)");
-  bake->add_option("-j,--threads", bake_options.threads, "Worker threads (default: all cores)");
-  bake->add_option("--only", bake_options.only, "Bake only the table NAME (repeatable)")->type_name("NAME");
+  bake->add_option("-j,--threads", bake_options.threads, "Worker threads (0, the default: all cores)");
+  // One name per --only, so that `--only dfg RECIPE` leaves RECIPE the recipe.
+  bake->add_option("--only", bake_options.only, "Bake only the table NAME (repeatable: --only a --only b)")
+      ->type_name("NAME")
+      ->allow_extra_args(false);
   bake->add_flag("-q,--quiet", bake_options.quiet, "No progress line and no summary");
   bake->add_option("--report", bake_options.report, "Write a JSON report of the bake to FILE")->type_name("FILE");
   bake->add_option("--check", bake_options.check, "Bake in memory and diff against the golden files in DIR (exit 0 equal, 1 different)")
@@ -52,11 +101,15 @@ int main(int argc, char** argv) {
   ChartCommand chart_options;
   CLI::App* chart = app.add_subcommand("chart", "Chart speed against accuracy for every integration method");
   chart->add_option("-o,--output", chart_options.output_dir, "Output directory")->capture_default_str();
-  chart->add_option("-j,--threads", chart_options.threads, "Worker threads (default: all cores)");
+  chart->add_option("-j,--threads", chart_options.threads, "Worker threads (0, the default: all cores)");
   chart->add_option("--budget-ms", chart_options.budget_ms, "Skip ladder steps predicted to take longer")->capture_default_str();
   chart->add_flag("--quick", chart_options.quick, "Small tables and short ladders");
-  chart->add_flag("!--plot", chart_options.plot, "Do not draw the PNG/SVG chart (write the CSV only)");
+  chart->add_flag_callback("--no-plot", [&] { chart_options.plot = false; }, "Do not draw the PNG/SVG chart (write the CSV only)");
   chart->add_flag("-q,--quiet", chart_options.quiet, "No progress messages");
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    std::cerr << "brdfbake: " << unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,31 +118,32 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string verb = app.get_subcommands().front()->get_name();
-  // SIGINT / SIGTERM: the work loops stop at the next item and the output files unwind (cancel.h).
-  for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int s) { brdfbake::request_stop(s); });
+  catch_stop_signals();
   // A file-size limit (ulimit -f) then fails the write like a full disk, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   try {
-    if (bake->parsed()) return run_bake(bake_options, bake);
-    if (inspect->parsed()) return run_inspect(inspect_options);
-    if (preview->parsed()) return run_preview(preview_options);
-    if (diff->parsed()) return run_diff(diff_options);
-    return run_chart(chart_options);
+    const int code = bake->parsed()      ? run_bake(bake_options, bake)
+                     : inspect->parsed() ? run_inspect(inspect_options)
+                     : preview->parsed() ? run_preview(preview_options)
+                     : diff->parsed()    ? run_diff(diff_options)
+                                         : run_chart(chart_options);
+    // A stop the verb did not check for (it came after its last check) still ends the process as
+    // the signal asked: its result is not what was asked for.
+    brdfbake::throw_if_stopped();
+    return code;
   } catch (const brdfbake::Interrupted& e) {
     std::cerr << "brdfbake " << verb << ": " << e.what() << ": stopped; finished files are complete, no partial file remains\n";
     return 128 + e.signal;
   } catch (const brdfbake::RecipeError& e) {
-    std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
-    return 2;
+    return bad_input(verb, e);
   } catch (const brdfbake::OutputError& e) {
-    std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
-    return 2;
+    return bad_input(verb, e);
   } catch (const brdfbake::ReadError& e) {
-    std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
-    return 2;
+    return bad_input(verb, e);
+  } catch (const brdfbake::InputError& e) {
+    return bad_input(verb, e);
   } catch (const brdfbake::cli::UsageError& e) {
-    std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
-    return 2;
+    return bad_input(verb, e);
   } catch (const std::exception& e) {
     std::cerr << "brdfbake " << verb << ": internal error: " << brdfbake::one_line(e.what()) << "\n";
     return 1;

@@ -2,50 +2,181 @@
 #include "brdfbake/io/atomic_file.h"
 
 #include <fcntl.h>
-#include <signal.h>
+#include <limits.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <regex>
+#include <set>
 
 namespace fs = std::filesystem;
 
 namespace brdfbake {
 
-AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
-  const fs::path p(target_);
-  const std::string stem = p.stem().string(), ext = p.extension().string();
-  // The process id keeps two bakes into one directory apart (and the stale-file sweep off a live one's files).
-  temp_ = (p.parent_path() / ("." + stem + ".brdfbake-tmp." + std::to_string(getpid()) + ext)).string();
+namespace {
+
+constexpr int suffix_digits = 16;  // 64 random bits: a name no one can plant a link at in advance
+
+/// The directory holding `path` ("." for a bare name).
+std::string parent_of(const std::string& path) {
+  const std::string p = fs::path(path).parent_path().string();
+  return p.empty() ? "." : p;
 }
 
-namespace {
+/// ".STEM.brdfbake-tmp.SUFFIX.EXT" beside `target`: hidden, recognisable, with the target's
+/// extension so that format detection works.
+std::string temporary_path(const std::string& target, const std::string& suffix) {
+  const fs::path p(target);
+  return (p.parent_path() / ("." + p.stem().string() + ".brdfbake-tmp." + suffix + p.extension().string())).string();
+}
+
+/// 16 lowercase hex digits from the kernel's random source.
+std::string random_suffix() {
+  unsigned char bytes[suffix_digits / 2];
+  if (getrandom(bytes, sizeof bytes, 0) != static_cast<ssize_t>(sizeof bytes)) {
+    throw OutputError(std::string("cannot make a temporary file name: getrandom: ") + std::strerror(errno));
+  }
+  std::string s;
+  for (unsigned char b : bytes) s += "0123456789abcdef"[b >> 4], s += "0123456789abcdef"[b & 15];
+  return s;
+}
+
+/// Creates a fresh temporary beside `target` and returns its descriptor (or -1 with errno set);
+/// `temp` receives its path. Never opens an existing file and never follows a link: a name that
+/// exists (a planted link, a clash) is skipped for another random one.
+int create_temporary(const std::string& target, std::string& temp) {
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    temp = temporary_path(target, random_suffix());
+    const int fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  return -1;  // errno is EEXIST
+}
+
+/// Why a file cannot be created in `dir`, in words.
+std::string creation_problem(const std::string& dir, int error) {
+  struct stat st {};
+  if (error == ENOENT && stat(dir.c_str(), &st) != 0) return "the directory " + dir + " no longer exists (removed during the bake?)";
+  return std::strerror(error);
+}
 
 thread_local OutputBatch* current_batch = nullptr;
 
-void rename_into_place(const std::string& temp, const std::string& target) {
-  check_replaceable(target);
-  if (std::rename(temp.c_str(), target.c_str()) != 0) {
-    throw OutputError("cannot write " + target + ": " + std::strerror(errno));
+/// Renames `p`'s temporary over its target, if the temporary is still the file that was written
+/// (not replaced by another, or by a link, since) and the target may be replaced.
+void rename_into_place(const OutputBatch::Pending& p) {
+  struct stat st {};
+  if (lstat(p.temp.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_dev != p.device || st.st_ino != p.inode) {
+    throw OutputError("cannot write " + p.target + ": its temporary " + p.temp + " was replaced or removed during the bake");
   }
+  check_replaceable(p.target);
+  if (std::rename(p.temp.c_str(), p.target.c_str()) != 0) {
+    throw OutputError("cannot write " + p.target + ": " + std::strerror(errno));
+  }
+}
+
+/// fsync(fd), again if a signal interrupted it (SIGINT and SIGTERM are caught without SA_RESTART).
+bool synced(int fd) {
+  while (fsync(fd) != 0) {
+    if (errno != EINTR) return false;
+  }
+  return true;
+}
+
+/// Makes the renames in `dir` durable: without it a power loss may keep the old names (or, on some
+/// file systems, a new name over an empty file).
+void sync_directory(const std::string& dir) {
+  const int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  // EINVAL: a file system that cannot sync directories (the renames are as durable as it makes them).
+  const bool ok = fd >= 0 && (synced(fd) || errno == EINVAL);
+  const int error = errno;
+  if (fd >= 0) close(fd);
+  if (!ok) throw OutputError("cannot write into the directory " + dir + ": fsync: " + std::strerror(error));
+}
+
+void sync_directories(const std::vector<OutputBatch::Pending>& files) {
+  std::set<std::string> dirs;
+  for (const OutputBatch::Pending& p : files) dirs.insert(parent_of(p.target));
+  for (const std::string& d : dirs) sync_directory(d);
+}
+
+/// What a target held before a commit replaced it: nothing, or a file kept under a second name.
+struct Previous {
+  bool existed = false;
+  std::string kept;  ///< a hard link named as a temporary; empty where the file system has none
+};
+
+/// Keeps the file `target` names now under a second name, for a failed commit to put back.
+Previous keep_previous(const std::string& target) {
+  struct stat st {};
+  if (lstat(target.c_str(), &st) != 0) return {};  // absent: undone by removing the new file
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const std::string kept = temporary_path(target, random_suffix());
+    if (link(target.c_str(), kept.c_str()) == 0) return {true, kept};
+    if (errno != EEXIST) break;
+  }
+  return {true, ""};  // no hard links here (EPERM, EOPNOTSUPP, ...): this one cannot be put back
+}
+
+/// Undoes the first `count` renames of a commit: each target gets its previous file back, or is
+/// removed if it had none; the kept file of the rename that failed is dropped.
+void restore_previous(const std::vector<OutputBatch::Pending>& files, const std::vector<Previous>& previous, size_t count) {
+  for (size_t j = 0; j < count; ++j) {
+    if (!previous[j].existed) std::remove(files[j].target.c_str());
+    else if (!previous[j].kept.empty()) std::rename(previous[j].kept.c_str(), files[j].target.c_str());
+  }
+  if (count < previous.size() && !previous[count].kept.empty()) std::remove(previous[count].kept.c_str());
+}
+
+void remove_temporaries(const std::vector<OutputBatch::Pending>& files, size_t from) {
+  for (size_t j = from; j < files.size(); ++j) std::remove(files[j].temp.c_str());
 }
 
 }  // namespace
 
+bool is_temporary_name(const std::string& name) {
+  static const std::regex pattern(R"(\..*\.brdfbake-tmp\.[0-9a-f]{16}(\.[^.]*)?)");
+  return std::regex_match(name, pattern);
+}
+
+AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
+  fd_ = create_temporary(target_, temp_);
+  if (fd_ < 0) throw OutputError("cannot write " + target_ + ": " + creation_problem(parent_of(target_), errno));
+}
+
 AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) close(fd_);
   if (!committed_) std::remove(temp_.c_str());
 }
 
+void AtomicFile::write(const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t written = ::write(fd_, p, n);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(written < 0 ? errno : ENOSPC));
+    p += written, n -= static_cast<size_t>(written);
+  }
+}
+
 void AtomicFile::commit() {
+  struct stat st {};
+  // On disk before its name is: a power loss cannot leave an empty file under the target's name.
+  if (!synced(fd_) || fstat(fd_, &st) != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
+  const int closed = close(fd_);
+  fd_ = -1;
+  if (closed != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
+  const OutputBatch::Pending p{temp_, target_, st.st_dev, st.st_ino};
   if (current_batch) {
-    current_batch->pending_.push_back({temp_, target_});  // checked and renamed by its commit()
+    current_batch->pending_.push_back(p);  // checked and renamed by its commit()
   } else {
-    rename_into_place(temp_, target_);
+    rename_into_place(p);
+    sync_directories({p});
   }
   committed_ = true;
 }
@@ -54,21 +185,40 @@ OutputBatch::OutputBatch() : outer_(current_batch) { current_batch = this; }
 
 OutputBatch::~OutputBatch() {
   current_batch = outer_;
-  for (const Pending& p : pending_) std::remove(p.temp.c_str());
+  remove_temporaries(pending_, 0);
 }
 
 void OutputBatch::commit() {
   current_batch = outer_;
   std::vector<Pending> pending = std::move(pending_);
   pending_.clear();
-  for (size_t i = 0; i < pending.size(); ++i) {
+  // Every target is checked before the first rename, so a read-only or linked target found here
+  // leaves all of them as they were.
+  for (const Pending& p : pending) {
     try {
-      rename_into_place(pending[i].temp, pending[i].target);
+      check_replaceable(p.target);
     } catch (...) {
-      for (size_t j = i; j < pending.size(); ++j) std::remove(pending[j].temp.c_str());
+      remove_temporaries(pending, 0);
       throw;
     }
   }
+  // Each file replaced is kept (a hard link) until every rename has succeeded: a rename that fails
+  // half-way puts the earlier ones back, so the directory is wholly old or wholly new.
+  std::vector<Previous> previous(pending.size());
+  for (size_t i = 0; i < pending.size(); ++i) {
+    try {
+      previous[i] = keep_previous(pending[i].target);
+      rename_into_place(pending[i]);
+    } catch (...) {
+      restore_previous(pending, previous, i);
+      remove_temporaries(pending, i);
+      throw;
+    }
+  }
+  for (const Previous& p : previous) {
+    if (!p.kept.empty()) std::remove(p.kept.c_str());
+  }
+  sync_directories(pending);
 }
 
 std::string current_location(const std::string& target) {
@@ -81,8 +231,20 @@ std::string current_location(const std::string& target) {
 }
 
 void check_replaceable(const std::string& target) {
+  // The temporary's name is the longest the directory must take.
+  const std::string temp_name = fs::path(temporary_path(target, std::string(suffix_digits, '0'))).filename().string();
+  const long longest = pathconf(parent_of(target).c_str(), _PC_NAME_MAX);
+  if (temp_name.size() > static_cast<size_t>(longest > 0 ? longest : NAME_MAX)) {
+    throw OutputError("cannot write " + target + ": the name is too long (its temporary's name has " +
+                      std::to_string(temp_name.size()) + " bytes, the directory takes at most " +
+                      std::to_string(longest > 0 ? longest : NAME_MAX) + ")");
+  }
   struct stat st {};
-  if (lstat(target.c_str(), &st) != 0) return;  // absent: nothing to replace
+  if (lstat(target.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return;  // absent (its directory too): nothing to replace
+    throw OutputError("cannot replace " + target + ": " + std::strerror(errno));  // ENAMETOOLONG, EACCES, ...: not "absent"
+  }
+  if (S_ISLNK(st.st_mode)) throw OutputError("cannot replace " + target + ": it is a symbolic link (brdfbake replaces only regular files)");
   if (!S_ISREG(st.st_mode)) throw OutputError("cannot replace " + target + ": not a regular file");
   // The mode bits, not access() alone: access(W_OK) succeeds for root whatever the mode.
   if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || access(target.c_str(), W_OK) != 0) {
@@ -91,8 +253,8 @@ void check_replaceable(const std::string& target) {
 }
 
 void check_writable_directory(const std::string& dir) {
-  const std::string probe = (fs::path(dir) / (".probe.brdfbake-tmp." + std::to_string(getpid()))).string();
-  const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  std::string probe;
+  const int fd = create_temporary((fs::path(dir) / "probe").string(), probe);
   if (fd < 0) throw OutputError("cannot write into the directory " + dir + ": " + std::strerror(errno));
   close(fd);
   std::remove(probe.c_str());
@@ -107,39 +269,19 @@ void ensure_directory(const std::string& dir) {
   }
 }
 
-namespace {
-
-/// Whether `name` is a temporary of ours whose process has ended: ".STEM.brdfbake-tmp[.PID].EXT".
-bool stale_temporary(const std::string& name) {
-  const std::string tag = ".brdfbake-tmp";
-  const size_t at = name.find(tag);
-  if (name.size() < 2 || name[0] != '.' || at == std::string::npos) return false;
-  const std::string rest = name.substr(at + tag.size());  // ".PID.EXT", or ".EXT" from before PIDs were named
-  char* end = nullptr;
-  const long pid = rest.size() > 1 ? std::strtol(rest.c_str() + 1, &end, 10) : 0;
-  if (pid <= 0 || end == rest.c_str() + 1 || *end != '.') return true;
-  return pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
-}  // namespace
-
 int remove_stale_temporaries(const std::string& dir) {
   int removed = 0;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file(ec) && stale_temporary(e.path().filename().string())) removed += fs::remove(e.path(), ec) ? 1 : 0;
+    // The link itself, never what it names; a directory of that name is no temporary of ours.
+    if (is_temporary_name(e.path().filename().string()) && !fs::is_directory(e.symlink_status(ec))) removed += fs::remove(e.path(), ec) ? 1 : 0;
   }
   return removed;
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
   AtomicFile file(path);
-  {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
-  }
+  file.write(text.data(), text.size());
   file.commit();
 }
 

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "brdfbake/io/preview.h"
@@ -17,61 +18,95 @@ namespace brdfbake {
 
 namespace {
 
-/// The differences in what the two tables are, before any value is compared.
-std::vector<std::string> structure_mismatches(const Table& g, const Table& n) {
+/// Model differences both tables state (a table without the attribute says nothing about it).
+void model_mismatches(const Table& g, const Table& n, std::vector<std::string>& m) {
+  for (const char* key : {"distribution", "masking", "layout"}) {
+    const std::string a = g.attribute(key), b = n.attribute(key);
+    if (!a.empty() && !b.empty() && a != b) m.push_back(std::string(key) + ": golden " + a + ", new " + b);
+  }
+}
+
+/// The differences in what the two tables are, before any value is compared. With
+/// `ignore_metadata` only the shape counts: dimensions, axis sizes and channel count.
+std::vector<std::string> structure_mismatches(const Table& g, const Table& n, bool ignore_metadata) {
   std::vector<std::string> m;
   auto differ = [&](const std::string& what, const std::string& a, const std::string& b) {
-    if (a != b) m.push_back(what + ": golden " + a + ", new " + b);
+    if (a != b) m.push_back(one_line(what + ": golden " + a + ", new " + b));
   };
   differ("dimensions", std::to_string(g.dimensions()) + "-D", std::to_string(n.dimensions()) + "-D");
   differ("channel count", std::to_string(g.channel_count()), std::to_string(n.channel_count()));
+  const char* axis_name[3] = {"x", "y", "z"};
+  for (int a = 0; a < std::min(g.dimensions(), n.dimensions()) && a < 3; ++a) {
+    differ(std::string("axis ") + axis_name[a] + " size", std::to_string(g.axes[a].size), std::to_string(n.axes[a].size));
+  }
+  if (ignore_metadata) return m;
   for (int c = 0; c < std::min(g.channel_count(), n.channel_count()); ++c) {
     differ("channel " + std::to_string(c) + " name", g.channels[c].name, n.channels[c].name);
   }
-  const char* axis_name[3] = {"x", "y", "z"};
   for (int a = 0; a < std::min(g.dimensions(), n.dimensions()) && a < 3; ++a) {
     const Axis &ga = g.axes[a], &na = n.axes[a];
     const std::string axis = std::string("axis ") + axis_name[a] + " ";
-    differ(axis + "size", std::to_string(ga.size), std::to_string(na.size));
     differ(axis + "name", ga.name, na.name);
     differ(axis + "parameter", ga.parameter, na.parameter);
     differ(axis + "mapping", ga.mapping_text(), na.mapping_text());
     differ(axis + "sampling", ga.sampling_text(), na.sampling_text());
   }
+  model_mismatches(g, n, m);
   return m;
 }
 
 /// The absolute tolerance of channel c: given, else (when no tolerance is given at all) the
-/// larger stated error estimate; -1: not applied.
-double abs_tolerance(const Table& g, const Table& n, int c, const DiffTolerance& tol) {
+/// golden's stated estimate (rounding comes on top, per value); -1: not applied.
+double abs_tolerance(const TableDiff& d, const Table& g, int c, const DiffTolerance& tol) {
   if (tol.abs) return *tol.abs;
-  if (tol.rel || tol.ulps) return -1;
-  return std::max(g.max_error(c), n.max_error(c));
+  if (d.tolerance_given) return -1;
+  return g.max_error(c);
+}
+
+/// The absolute limit for golden value a: the channel's absolute tolerance, plus (defaulted) the
+/// rounding at a; -1: none.
+double absolute_limit(const TableDiff& d, const ChannelDiff& r, double a) {
+  if (r.abs_tolerance < 0) return -1;
+  return r.abs_tolerance + (r.rounding ? rounding_allowance(d.golden_pixels, d.candidate_pixels, a) : 0.0);
+}
+
+/// How far a value may move under the tolerances given: the most lenient of them, in absolute terms.
+double allowance(double a, double b, double limit, const DiffTolerance& tol, PixelType p) {
+  const double magnitude = std::max(std::abs(a), std::abs(b));
+  double allowed = std::max(limit, 0.0);
+  if (tol.rel) allowed = std::max(allowed, *tol.rel * magnitude);
+  if (tol.ulps) allowed = std::max(allowed, double(*tol.ulps) * storage_unit(p, magnitude));
+  return allowed;
 }
 
 ChannelDiff compare_channel(TableDiff& d, const Table& g, const Table& n, int c, const DiffTolerance& tol) {
   ChannelDiff r;
   r.name = g.channels[c].name;
-  r.abs_tolerance = abs_tolerance(g, n, c, tol);
+  r.abs_tolerance = abs_tolerance(d, g, c, tol);
+  r.rounding = !d.tolerance_given;
   const int channels = g.channel_count();
-  double sum2 = 0, worst_excess = -1;
-  size_t count = 0;
+  double sum2 = 0, worst_excess = -std::numeric_limits<double>::infinity();
+  size_t count = 0, largest = c;
   for (size_t i = c; i < g.values.size(); i += channels, ++count) {
     const double a = g.values[i], b = n.values[i], e = std::abs(b - a);
     const double rel = e == 0 ? 0 : e / std::max(std::abs(a), std::abs(b));
-    const int64_t ulps = ulp_distance(a, b, d.ulp_precision);
+    const int64_t ulps = ulp_distance(a, b, d.ulp_type);
     sum2 += e * e;
     r.max_rel = std::max(r.max_rel, rel);
     r.max_ulps = std::max(r.max_ulps, ulps);
-    const bool pass = (r.abs_tolerance >= 0 && e <= r.abs_tolerance) || (tol.rel && rel <= *tol.rel) ||
+    const double limit = absolute_limit(d, r, a);
+    const bool pass = (limit >= 0 && e <= limit) || (tol.rel && rel <= *tol.rel) ||
                       (tol.ulps && ulps <= *tol.ulps);
     r.exceeding += pass ? 0 : 1;
     d.beyond[i] = !pass;
-    // The worst texel: the largest difference among failing values if any fail, else overall.
-    const double excess = pass ? e : 1e300 + e;
-    if (excess > worst_excess) worst_excess = excess, r.worst = i / channels, r.golden_value = a, r.new_value = b;
-    r.max_abs = std::max(r.max_abs, e);
+    if (e > r.max_abs) r.max_abs = e, largest = i;
+    // The worst texel: the largest excess over its tolerance among failing values.
+    const double excess = e - allowance(a, b, limit, tol, d.ulp_type);
+    if (!pass && excess > worst_excess) worst_excess = excess, r.worst = i;
   }
+  if (r.exceeding == 0) r.worst = largest;  // none fails: the largest difference
+  if (r.worst < g.values.size()) r.golden_value = g.values[r.worst], r.new_value = n.values[r.worst];
+  r.worst /= channels;
   r.rms = count ? std::sqrt(sum2 / count) : 0;
   return r;
 }
@@ -98,24 +133,77 @@ int64_t ulp_distance(double a, double b, Precision p) {
   return std::abs(ordinal(a) - ordinal(b));
 }
 
+int64_t ulp_distance(double a, double b, PixelType p) {
+  if (p != PixelType::unorm16) return ulp_distance(a, b, p == PixelType::half ? Precision::half : Precision::float32);
+  // Steps of 1 / 65535 (the values of a data PNG are k / 65535 exactly, so llround recovers k).
+  return std::abs(std::llround(a * 65535.0) - std::llround(b * 65535.0));
+}
+
+std::string name(PixelType p) {
+  switch (p) {
+    case PixelType::unorm16: return "16-bit unsigned normalised";
+    case PixelType::half: return "half";
+    case PixelType::float32: break;
+  }
+  return "float";
+}
+
+PixelType pixel_type(Precision p) { return p == Precision::half ? PixelType::half : PixelType::float32; }
+
+PixelType coarser(PixelType a, PixelType b) { return std::min(a, b); }  // the enum is ordered coarse to fine
+
+double storage_unit(PixelType p, double v) {
+  if (p == PixelType::unorm16) return 1.0 / 65535.0;
+  // The exponent of |v|, clamped at the smallest normal one (subnormals share its spacing).
+  const bool is_half = p == PixelType::half;
+  const int min_exponent = is_half ? -14 : -126, mantissa_bits = is_half ? 10 : 23;
+  const int e = v == 0 ? min_exponent : std::max(std::ilogb(v), min_exponent);
+  return std::ldexp(1.0, e - mantissa_bits);
+}
+
+double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g) {
+  return 2 * std::max(storage_unit(golden_pixels, std::abs(g)), storage_unit(candidate_pixels, std::abs(g)));
+}
+
 Table as_stored(Table t) {
   for (double& v : t.values) v = stored_value(v, t.storage);
   return t;
 }
 
-TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol) {
+TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol, PixelType golden_pixels,
+                      PixelType candidate_pixels) {
   TableDiff d;
   d.shape = golden;
-  d.mismatches = structure_mismatches(golden, candidate);
+  d.tolerance_given = tol.given();
+  d.mismatches = structure_mismatches(golden, candidate, tol.ignore_metadata);
   if (!d.mismatches.empty()) return d;
-  const bool half = golden.storage == Precision::half || candidate.storage == Precision::half;
-  d.ulp_precision = half ? Precision::half : Precision::float32;
+  d.ulp_type = coarser(golden_pixels, candidate_pixels);
+  d.golden_pixels = golden_pixels, d.candidate_pixels = candidate_pixels;
   d.beyond.assign(golden.values.size(), false);
   for (int c = 0; c < golden.channel_count(); ++c) d.channels.push_back(compare_channel(d, golden, candidate, c, tol));
   d.difference.resize(golden.values.size());
   for (size_t i = 0; i < golden.values.size(); ++i) d.difference[i] = std::abs(candidate.values[i] - golden.values[i]);
   return d;
 }
+
+TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol) {
+  return diff_tables(golden, candidate, tol, pixel_type(golden.storage), pixel_type(candidate.storage));
+}
+
+namespace {
+
+/// The rounding a default tolerance adds, in words.
+std::string rounding_text(const TableDiff& d, const ChannelDiff& c) {
+  if (!c.rounding) return "";
+  return " + 2 units of " + name(d.ulp_type) + " rounding at each golden value";
+}
+
+/// Where the absolute tolerance came from: never from the candidate.
+std::string tolerance_origin(const TableDiff& d) {
+  return d.tolerance_given ? "given on the command line" : "from the golden file " + d.golden;
+}
+
+}  // namespace
 
 std::string texel_coordinates(const Table& t, size_t texel) {
   const int x = static_cast<int>(texel % t.width());
@@ -134,12 +222,14 @@ std::string diff_text(const TableDiff& d) {
     for (const std::string& m : d.mismatches) s += "  " + m + "\n";
     return s;
   }
-  s += d.equal() ? "equal within tolerance\n" : "DIFFERENT\n";
+  // No channels: a comparison of bytes (a preview), which has no tolerance.
+  s += d.equal() ? (d.channels.empty() ? "the same bytes" : "equal within tolerance") : "DIFFERENT";
+  s += d.channels.empty() ? "\n" : " (tolerance " + tolerance_origin(d) + ")\n";
   for (const ChannelDiff& c : d.channels) {
     s += "  channel " + c.name + ": max abs " + format_number(c.max_abs, 3) + ", max rel " + format_number(c.max_rel, 3) +
-         ", rms " + format_number(c.rms, 3) + ", max ulps " + std::to_string(c.max_ulps) + " (" + name(d.ulp_precision) +
+         ", rms " + format_number(c.rms, 3) + ", max ulps " + std::to_string(c.max_ulps) + " (" + name(d.ulp_type) +
          "), " + std::to_string(c.exceeding) + " values beyond tolerance" +
-         (c.abs_tolerance >= 0 ? " (abs " + format_number(c.abs_tolerance, 3) + ")" : "") + "\n";
+         (c.abs_tolerance >= 0 ? " (abs " + format_number(c.abs_tolerance, 3) + rounding_text(d, c) + ")" : "") + "\n";
     if (c.max_abs == 0) continue;  // no worst texel to name
     s += "    worst at " + texel_coordinates(d.shape, c.worst) + ": golden " + format_number(c.golden_value, 9) +
          ", new " + format_number(c.new_value, 9) + "\n";
@@ -149,6 +239,7 @@ std::string diff_text(const TableDiff& d) {
 
 nlohmann::json diff_json(const TableDiff& d) {
   nlohmann::json j{{"golden", d.golden}, {"new", d.candidate}, {"equal", d.equal()}, {"mismatches", d.mismatches}};
+  if (!d.channels.empty()) j["tolerance"] = tolerance_origin(d);
   j["channels"] = nlohmann::json::array();
   for (const ChannelDiff& c : d.channels) {
     const size_t x = c.worst % d.shape.width(), y = c.worst / d.shape.width() % d.shape.height();
@@ -156,8 +247,9 @@ nlohmann::json diff_json(const TableDiff& d) {
                          {"golden", c.golden_value}, {"new", c.new_value}};
     if (d.shape.dimensions() > 1) texel["y"] = y;
     j["channels"].push_back({{"name", c.name}, {"max_abs", c.max_abs}, {"max_rel", c.max_rel}, {"rms", c.rms},
-                             {"max_ulps", c.max_ulps}, {"ulp_precision", name(d.ulp_precision)},
-                             {"exceeding", c.exceeding}, {"abs_tolerance", c.abs_tolerance}, {"worst", texel}});
+                             {"max_ulps", c.max_ulps}, {"ulp_precision", name(d.ulp_type)},
+                             {"exceeding", c.exceeding}, {"abs_tolerance", c.abs_tolerance}, {"rounding", c.rounding},
+                             {"worst", texel}});
   }
   return j;
 }
@@ -181,7 +273,11 @@ std::set<std::string> table_files(const std::filesystem::path& dir) {
 }
 
 TableDiff diff_files(const std::string& golden, const std::string& candidate, const DiffTolerance& tol) {
-  TableDiff d = diff_tables(read_table(golden), read_table(candidate), tol);
+  // The pixel types as read_table found them: a pipe (diff g.exr <(cat n.exr)) cannot be opened again.
+  ReadFacts golden_file, candidate_file;
+  const Table g = read_table(golden, &golden_file), n = read_table(candidate, &candidate_file);
+  const auto pixels = [](const ReadFacts& f) { return f.pixels == Precision::half ? PixelType::half : PixelType::float32; };
+  TableDiff d = diff_tables(g, n, tol, pixels(golden_file), pixels(candidate_file));
   d.golden = golden, d.candidate = candidate;
   return d;
 }
@@ -200,6 +296,7 @@ PathDiff diff_paths(const std::string& golden, const std::string& candidate, con
     return r;
   }
   const std::set<std::string> g = table_files(golden), n = table_files(candidate);
+  if (g.empty() && n.empty()) throw ReadError(golden + " and " + candidate + ": nothing to compare (no .exr or .ktx2 file in either)");
   for (const std::string& name : g) {
     if (!n.count(name)) r.one_sided.push_back("only in " + golden + ": " + name);
   }

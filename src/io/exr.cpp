@@ -2,15 +2,21 @@
 #include "brdfbake/io/exr.h"
 
 #include <Imath/half.h>
+#include <OpenEXR/IexBaseExc.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +27,27 @@
 #include "brdfbake/io/reader.h"
 
 namespace brdfbake {
+
+namespace {
+
+/// OpenEXR's output stream over an AtomicFile's descriptor: OpenEXR would otherwise open the
+/// temporary again by name, and a name can be swapped for a link; a descriptor cannot.
+class TemporaryStream : public Imf::OStream {
+ public:
+  explicit TemporaryStream(AtomicFile& file) : Imf::OStream(file.temp_path().c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, static_cast<size_t>(n)); }
+  uint64_t tellp() override { return checked(lseek(file_.fd(), 0, SEEK_CUR)); }
+  void seekp(uint64_t pos) override { checked(lseek(file_.fd(), static_cast<off_t>(pos), SEEK_SET)); }
+
+ private:
+  uint64_t checked(off_t at) const {
+    if (at < 0) throw OutputError("cannot write " + file_.target() + ": " + std::strerror(errno));
+    return static_cast<uint64_t>(at);
+  }
+  AtomicFile& file_;
+};
+
+}  // namespace
 
 // A 3-D table is stored as its z slices one below the other (slice 0 at the top): an image of
 // width x (height * depth) pixels; brdfbake:axis.z says so and the reader splits it again.
@@ -49,9 +76,12 @@ void write_exr(const Table& t, const std::string& path) {
   for (int c = 0; c < n; ++c) frame.insert(names[c], Imf::Slice(type, base + c * size, size * n, size * n * w));
   AtomicFile file(path);
   try {
-    Imf::OutputFile out(file.temp_path().c_str(), header);
+    TemporaryStream stream(file);
+    Imf::OutputFile out(stream, header);
     out.setFrameBuffer(frame);
     out.writePixels(h);
+  } catch (const OutputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw OutputError("cannot write " + path + ": " + e.what());
   }
@@ -69,24 +99,31 @@ int channel_rank(const std::string& c) {
 
 /// The number of z slices stacked in an image `rows` tall: brdfbake:axis.z.size if the file has one
 /// that, with axis.y.size, accounts for every row; else 1.
+/// Both sizes come from the file: any value, so the product is formed only where it cannot
+/// overflow (a hostile axis.y.size made y * z overflow int64_t).
 int64_t stacked_slices(const std::vector<std::pair<std::string, std::string>>& keys, int64_t rows) {
   int64_t y = 0, z = 0;
   for (const auto& [key, value] : keys) {
     if (key == "brdfbake:axis.y.size") y = std::atoll(value.c_str());
     if (key == "brdfbake:axis.z.size") z = std::atoll(value.c_str());
   }
-  return y > 0 && z > 1 && y * z == rows ? z : 1;
+  return y > 0 && z > 1 && rows % z == 0 && rows / z == y ? z : 1;
 }
 
+/// The bytes of an EXR file and a position in them, as the header walk reads them.
+struct Cursor {
+  const std::string& bytes;
+  size_t at = 0;
+  size_t left() const { return bytes.size() - at; }
+};
+
 /// Reads a NUL-terminated header string of at most `limit` characters; false if it has none.
-bool read_header_string(std::istream& in, size_t limit, std::string& out) {
-  out.clear();
-  for (char c; in.get(c);) {
-    if (c == '\0') return true;
-    if (out.size() == limit) return false;
-    out.push_back(c);
-  }
-  return false;
+bool read_header_string(Cursor& in, size_t limit, std::string& out) {
+  const size_t nul = in.bytes.find('\0', in.at);
+  if (nul == std::string::npos || nul - in.at > limit) return false;
+  out.assign(in.bytes, in.at, nul - in.at);
+  in.at = nul + 1;
+  return true;
 }
 
 uint32_t le32(const std::string& b, size_t at) {
@@ -139,31 +176,28 @@ bool value_matches_size(const std::string& type, const std::string& v) {
 /// so a 2 kB file could make it allocate 2 GB (found by the EXR fuzzer). The header is walked here
 /// first (OpenEXR 2.0 file layout: magic, version, then name, type, int32 size, value ... and an
 /// empty name) and each size checked against the bytes the file has left.
-/// Returns the file's size.
-uint64_t check_exr_header(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const uint64_t file_bytes = std::filesystem::file_size(path);
-  uint8_t start[8] = {};
-  if (!in.read(reinterpret_cast<char*>(start), 8)) throw ReadError(path + ": not a readable EXR file (truncated header)");
-  const uint32_t flags = start[5] | start[6] << 8 | start[7] << 16;  // the version's bits 8..31, shifted by 8
+void check_exr_header(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < 8) throw ReadError(path + ": not a readable EXR file (truncated header)");
+  const auto byte = [&](size_t i) { return static_cast<uint32_t>(static_cast<uint8_t>(bytes[i])); };
+  const uint32_t flags = byte(5) | byte(6) << 8 | byte(7) << 16;  // the version's bits 8..31, shifted by 8
   if (flags & (0x08 | 0x10)) throw ReadError(path + ": a deep or multi-part EXR file is not a table brdfbake reads");
   const size_t longest = (flags & 0x04) ? 255 : 31;  // bit 10: long attribute names
+  Cursor in{bytes, 8};
   std::string name, type;
   for (int count = 0;; ++count) {
     if (!read_header_string(in, longest, name)) throw ReadError(path + ": not a readable EXR file (malformed header)");
-    if (name.empty()) return file_bytes;
-    uint8_t size_bytes[4];
-    if (!read_header_string(in, longest, type) || !in.read(reinterpret_cast<char*>(size_bytes), 4) || count > 4096) {
+    if (name.empty()) return;
+    if (!read_header_string(in, longest, type) || in.left() < 4 || count > 4096) {
       throw ReadError(one_line(path + ": not a readable EXR file (malformed header attribute '" + name + "')"));
     }
-    const int32_t size = static_cast<int32_t>(size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 | uint32_t(size_bytes[3]) << 24);
-    const uint64_t left = file_bytes - static_cast<uint64_t>(in.tellg());
-    if (size < 0 || static_cast<uint64_t>(size) > left) {
+    const int32_t size = static_cast<int32_t>(le32(bytes, in.at));
+    in.at += 4;
+    if (size < 0 || static_cast<uint64_t>(size) > in.left()) {
       throw ReadError(one_line(path + ": not a readable EXR file (header attribute '" + name + "' claims " + std::to_string(size) +
-                               " bytes, but " + std::to_string(left) + " are left in the file)"));
+                               " bytes, but " + std::to_string(in.left()) + " are left in the file)"));
     }
-    std::string value(static_cast<size_t>(size), '\0');  // at most the file's size
-    in.read(value.data(), size);
+    const std::string value = bytes.substr(in.at, static_cast<size_t>(size));  // at most the file's size
+    in.at += static_cast<size_t>(size);
     if (!value_matches_size(type, value)) {
       throw ReadError(one_line(path + ": not a readable EXR file (header attribute '" + name + "' of type " + type +
                                " does not hold the " + std::to_string(size) + " bytes its size says)"));
@@ -171,29 +205,51 @@ uint64_t check_exr_header(const std::string& path) {
   }
 }
 
+/// A file's bytes as OpenEXR reads a file: read_table has read the file once, whatever it was
+/// (a pipe cannot be opened again by name).
+class MemoryStream : public Imf::IStream {
+ public:
+  MemoryStream(const std::string& bytes, const std::string& path) : Imf::IStream(path.c_str()), bytes_(bytes) {}
+  bool read(char c[], int n) override {
+    if (n < 0 || static_cast<uint64_t>(n) > bytes_.size() - at_) throw Iex::InputExc("unexpected end of file");
+    std::memcpy(c, bytes_.data() + at_, static_cast<size_t>(n));
+    at_ += static_cast<size_t>(n);
+    return at_ < bytes_.size();
+  }
+  uint64_t tellg() override { return at_; }
+  void seekg(uint64_t pos) override { at_ = static_cast<size_t>(std::min<uint64_t>(pos, bytes_.size())); }
+
+ private:
+  const std::string& bytes_;
+  size_t at_ = 0;
+};
+
 /// One line of an exception's message.
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 }  // namespace
 
-Table read_exr(const std::string& path) {
+Table decode_exr(const std::string& bytes, const std::string& path, Precision* pixels_type) {
   // OpenEXR sizes its line-offset table and line buffers from the header's data window as it opens
   // the file, before the checks below can run: a hostile 2 kB header made it allocate and clear
   // hundreds of MB. Its own limit (checked while the header is read) stops that first; it is far
   // above any table (2-D at most 4096 wide, 3-D stacked 256 x 65536).
   Imf::Header::setMaxImageSize(1 << 16, 1 << 16);
   Imf::Header::setMaxTileSize(1 << 12, 1 << 12);
-  const uint64_t file_bytes = check_exr_header(path);
+  check_exr_header(bytes, path);
+  const uint64_t file_bytes = bytes.size();
   try {
-    Imf::InputFile in(path.c_str());
+    MemoryStream stream(bytes, path);
+    Imf::InputFile in(stream);
     const Imf::Header& h = in.header();
     const Imath::Box2i dw = h.dataWindow();
     const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, ht = int64_t(dw.max.y) - dw.min.y + 1;
     std::vector<std::string> names;
-    bool all_half = true;
+    bool all_half = true, any_half = false;
     for (auto c = h.channels().begin(); c != h.channels().end(); ++c) {
       names.push_back(c.name());
       all_half = all_half && c.channel().type == Imf::HALF;
+      any_half = any_half || c.channel().type == Imf::HALF;
       if (c.channel().xSampling != 1 || c.channel().ySampling != 1) {
         throw ReadError(one_line(path + ": channel " + c.name() + " is subsampled: not a table"));
       }
@@ -235,6 +291,7 @@ Table read_exr(const std::string& path) {
     t.values.assign(pixels.begin(), pixels.end());
     t.error.assign(t.values.size(), 0.0);
     t.storage = all_half ? Precision::half : Precision::float32;
+    if (pixels_type) *pixels_type = any_half ? Precision::half : Precision::float32;
     apply_description(t, keys, names);
     return t;
   } catch (const ReadError&) {

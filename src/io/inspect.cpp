@@ -33,29 +33,32 @@ std::string shape(const Table& t) {
 
 const char* axis_letter[3] = {"x", "y", "z"};
 
+/// One line of the report: whatever the file's names and attributes hold, control characters
+/// reach the terminal escaped, as in error messages (one_line), never raw.
+std::string line(const std::string& text) { return one_line(text) + "\n"; }
+
 }  // namespace
 
 std::string inspect_text(const Table& t, const std::string& path, const std::string& format) {
-  std::string s = path + ": " + (t.kind.empty() ? "a" : t.kind) + " table" + (t.name.empty() ? "" : " '" + t.name + "'") +
-                  ", " + shape(t) + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
-                  ", " + name(t.storage) + ", " + format +
-                  (t.ktx2_components > t.channel_count() ? " in " + std::to_string(t.ktx2_components) + " components (ktx2_format)" : "") +
-                  "\n";
+  std::string s = line(path + ": " + (t.kind.empty() ? "a" : t.kind) + " table" + (t.name.empty() ? "" : " '" + t.name + "'") +
+                       ", " + shape(t) + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
+                       ", " + name(t.storage) + ", " + format +
+                       (t.ktx2_components > t.channel_count() ? " in " + std::to_string(t.ktx2_components) + " components (ktx2_format)" : ""));
   const std::vector<Range> r = ranges(t);
   const std::vector<std::string> file = file_channel_names(std::min(3, t.channel_count()));
   for (int c = 0; c < t.channel_count(); ++c) {
-    s += "  channel " + (c < static_cast<int>(file.size()) ? file[c] + " = " : std::string()) + t.channels[c].name +
-         (t.channels[c].meaning.empty() ? "" : " (" + t.channels[c].meaning + ")") + ": min " + format_number(r[c].min) +
-         ", max " + format_number(r[c].max) + "\n";
+    s += line("  channel " + (c < static_cast<int>(file.size()) ? file[c] + " = " : std::string()) + t.channels[c].name +
+              (t.channels[c].meaning.empty() ? "" : " (" + t.channels[c].meaning + ")") + ": min " + format_number(r[c].min) +
+              ", max " + format_number(r[c].max));
   }
   for (int a = 0; a < t.dimensions(); ++a) {
     const Axis& ax = t.axes[a];
-    s += std::string("  axis ") + axis_letter[a] + ": " + ax.name + " (" + ax.mapping_text() + ") at " + ax.sampling_text() + "\n";
+    s += line(std::string("  axis ") + axis_letter[a] + ": " + ax.name + " (" + ax.mapping_text() + ") at " + ax.sampling_text());
   }
   for (const auto& [key, value] : t.attributes) {
     std::string v = value;
     for (size_t p = v.find('\n'); p != std::string::npos; p = v.find('\n', p + 1)) v.replace(p, 1, "; ");
-    s += "  " + key + ": " + v + "\n";
+    s += line("  " + key + ": " + v);
   }
   return s;
 }
@@ -82,7 +85,9 @@ std::string inspect_json(const Table& t, const std::string& path, const std::str
   }
   j["attributes"] = nlohmann::ordered_json::object();
   for (const auto& [key, value] : t.attributes) j["attributes"][key] = value;
-  return j.dump(2) + "\n";
+  // JSON escapes control characters itself; bytes that are not UTF-8 (a hostile name) become
+  // U+FFFD instead of failing the dump.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace brdfbake

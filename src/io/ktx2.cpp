@@ -299,11 +299,7 @@ std::vector<uint8_t> encode_ktx2(const Table& t) {
 void write_ktx2(const Table& t, const std::string& path) {
   const std::vector<uint8_t> bytes = encode_ktx2(t);
   AtomicFile file(path);
-  {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out.flush()) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
-  }
+  file.write(bytes.data(), bytes.size());
   file.commit();
 }
 
@@ -316,11 +312,12 @@ class Decoder {
  public:
   Decoder(const std::vector<uint8_t>& bytes, const std::string& path) : b_(bytes), path_(path) {}
 
-  Table decode() {
+  Table decode(Precision* pixels) {
     read_header();
     const TexelFormat& f = check_texture();
     check_regions(f);
     check_dfd(f);
+    if (pixels) *pixels = stored_precision(f);
     return table(f, key_values());
   }
 
@@ -330,6 +327,8 @@ class Decoder {
   Header h_;
 
   [[noreturn]] void fail(const std::string& why) const { throw ReadError(path_ + ": " + why); }
+
+  static Precision stored_precision(const TexelFormat& f) { return f.type_size == 2 ? Precision::half : Precision::float32; }
 
   /// Whether [offset, offset + length) lies inside the file.
   bool inside(uint64_t offset, uint64_t length) const { return offset <= b_.size() && length <= b_.size() - offset; }
@@ -466,7 +465,7 @@ class Decoder {
       for (int c = 0; c < n; ++c) t.values.push_back(get_component(p + c * f.type_size, f));
     }
     t.error.assign(t.values.size(), 0.0);
-    t.storage = f.type_size == 2 ? Precision::half : Precision::float32;
+    t.storage = stored_precision(f);
     // describe() names one channel "Y" (io/description.h); four are foreign, R G B A.
     apply_description(t, kv, n < 4 ? file_channel_names(n) : dfd_names);
     std::erase_if(t.attributes, [](const auto& a) { return "brdfbake:" + a.first == padding_key; });
@@ -477,6 +476,8 @@ class Decoder {
 
 }  // namespace
 
-Table decode_ktx2(const std::vector<uint8_t>& bytes, const std::string& path) { return Decoder(bytes, path).decode(); }
+Table decode_ktx2(const std::vector<uint8_t>& bytes, const std::string& path, Precision* pixels) {
+  return Decoder(bytes, path).decode(pixels);
+}
 
 }  // namespace brdfbake

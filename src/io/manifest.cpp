@@ -52,11 +52,13 @@ json table_json(const ManifestTable& m, const std::string& output_dir) {
 
 }  // namespace
 
-std::string manifest_json(const std::string& recipe_path, const std::string& output_dir,
-                          const std::vector<ManifestTable>& tables) {
+std::string manifest_json(const RecipeSource& recipe, const std::string& output_dir, const std::vector<ManifestTable>& tables) {
   json j;
   j["brdfbake"] = {{"version", version}};
-  j["recipe"] = {{"path", recipe_path}, {"sha256", sha256_file(recipe_path)}};
+  if (!recipe.preset.empty()) j["recipe"]["preset"] = recipe.preset;
+  else if (recipe.installed) j["recipe"]["installed"] = std::filesystem::path(recipe.file).filename().string();
+  else j["recipe"]["path"] = recipe.file;
+  j["recipe"]["sha256"] = sha256_file(recipe.file);
   j["tables"] = json::array();
   for (const ManifestTable& m : tables) j["tables"].push_back(table_json(m, output_dir));
   return j.dump(2) + "\n";

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "brdfbake/io/atomic_file.h"
+#include "brdfbake/io/input_file.h"
 #include "brdfbake/recipe/presets.h"
 #include "brdfbake/version.h"
 
@@ -178,20 +179,29 @@ DisplayConversion conversion_in(const OCIO::Config& config, const PreviewOptions
   const std::string reason = untagged_reason(config, display, view);
   d.srgb = reason.empty();
   // The file name, not its path, so that the bytes do not depend on where the config lives.
-  d.colour = "OpenColorIO config '" + std::string(config.getName()) + "' (" +
+  d.colour = (*config.getName() ? "OpenColorIO config '" + std::string(config.getName()) + "'" : "unnamed OpenColorIO config") + " (" +
              std::filesystem::path(file).filename().string() + "): scene_linear to display '" + display +
              "', view '" + view + "'; " + (d.srgb ? "tagged sRGB" : "untagged: " + reason);
   return d;
 }
 
+/// Where config_path(o) came from: the setting a user must fix.
+std::string config_origin(const PreviewOptions& o) {
+  if (!o.config.empty()) return "from --ocio";
+  const char* env = std::getenv("OCIO");
+  return env && *env ? "from $OCIO" : "the project's default";
+}
+
+/// Errors are about the config, not the file being written: OutputError, not Problem.
 DisplayConversion display_conversion(const PreviewOptions& o) {
-  const std::string file = config_path(o);
+  const std::string file = config_path(o), origin = " (" + config_origin(o) + "): ";
+  require_regular_input(file, "the colour config (" + config_origin(o) + ")");  // OCIO's open would wait on a FIFO
   try {
     return conversion_in(*OCIO::Config::CreateFromFile(file.c_str()), o, file);
   } catch (const OCIO::Exception& e) {
-    throw Problem("OpenColorIO config " + file + ": " + first_line(e.what()));
+    throw OutputError(file + ": cannot read the colour config" + origin + first_line(e.what()));
   } catch (const Problem& e) {
-    throw Problem("OpenColorIO config " + file + " has " + e.what());
+    throw OutputError(file + ": cannot use the colour config" + origin + "it has " + e.what());
   }
 }
 
@@ -363,18 +373,24 @@ void check_shape(const Table& t) {
 
 }  // namespace
 
+void check_preview_options(const PreviewOptions& options) { display_conversion(options); }
+
+std::string preview_png(const Table& t, const PreviewOptions& options) {
+  check_shape(t);
+  const DisplayConversion display = display_conversion(options);
+  const std::vector<Range> ranges =
+      options.normalise ? channel_ranges(t) : std::vector<Range>(t.channel_count(), Range{0.0, 1.0});
+  Image image = linear_image(t, ranges);
+  OCIO::PackedImageDesc pixels(image.rgb.data(), image.width, image.height, 3);
+  display.cpu->apply(pixels);
+  const Scale scale = enlargement(t, image);
+  return encode_png(enlarged(image, scale), metadata(t, ranges, scale, display.colour), display.srgb);
+}
+
 void write_preview(const Table& t, const std::string& path, const PreviewOptions& options) {
   try {
-    check_shape(t);
-    const DisplayConversion display = display_conversion(options);
-    const std::vector<Range> ranges =
-        options.normalise ? channel_ranges(t) : std::vector<Range>(t.channel_count(), Range{0.0, 1.0});
-    Image image = linear_image(t, ranges);
-    OCIO::PackedImageDesc pixels(image.rgb.data(), image.width, image.height, 3);
-    display.cpu->apply(pixels);
-    const Scale scale = enlargement(t, image);
     // write_text_file writes bytes as they are (binary mode), through an AtomicFile.
-    write_text_file(path, encode_png(enlarged(image, scale), metadata(t, ranges, scale, display.colour), display.srgb));
+    write_text_file(path, preview_png(t, options));
   } catch (const Problem& e) {
     throw OutputError("cannot write " + path + ": " + e.what());
   }

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 
 #include "brdfbake/io/exr.h"
+#include "brdfbake/io/input_file.h"
 #include "brdfbake/io/ktx2.h"
 #include "brdfbake/tables/spec.h"
 
@@ -17,6 +17,7 @@ namespace brdfbake {
 namespace {
 
 constexpr char prefix[] = "brdfbake:";
+constexpr uint64_t magic_bytes = 12;  ///< KTX2's identifier; EXR's magic is the first 4
 
 /// The axis described by the keys "brdfbake:axis.K.*", or `fallback` if they are absent or invalid.
 Axis axis_from(const std::map<std::string, std::string>& k, const std::string& key, const Axis& fallback) {
@@ -77,41 +78,46 @@ void apply_description(Table& t, const std::vector<std::pair<std::string, std::s
   }
 }
 
-std::string file_format(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char magic[12] = {};
-  in.read(magic, sizeof magic);
-  const size_t got = static_cast<size_t>(in.gcount());
+std::string format_of_bytes(const std::string& head) {
   static const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
   static const unsigned char ktx[12] = {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32, 0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
-  if (got >= 4 && std::memcmp(magic, exr, 4) == 0) return "exr";
-  if (got == 12 && std::memcmp(magic, ktx, 12) == 0) return "ktx2";
+  if (head.size() >= 4 && std::memcmp(head.data(), exr, 4) == 0) return "exr";
+  if (head.size() >= 12 && std::memcmp(head.data(), ktx, 12) == 0) return "ktx2";
   return "";
 }
 
-Table read_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ReadError(path + ": cannot open the file");
-  const std::string format = file_format(path);
+std::string file_format(const std::string& path) {
+  try {
+    return format_of_bytes(InputFile(path, "the table file").read_to(magic_bytes));
+  } catch (const InputError&) {
+    return "";
+  }
+}
+
+Table read_table(const std::string& path, ReadFacts* facts) {
+  ReadFacts found;
   Table t;
-  if (format == "exr") {
-    t = read_exr(path);
-  } else if (format == "ktx2") {
-    in.seekg(0, std::ios::end);
-    const uint64_t size = static_cast<uint64_t>(in.tellg());
-    if (size > max_table_bytes + (uint64_t(1) << 20)) throw ReadError(path + ": " + std::to_string(size) + " bytes: too large for a table");
-    std::vector<uint8_t> bytes(size);
-    in.seekg(0);
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-    t = decode_ktx2(bytes, path);
-  } else {
-    throw ReadError(path + ": not an EXR or KTX2 file");
+  try {
+    InputFile file(path, "the table file");
+    // The first bytes decide before the rest is read: /dev/zero is refused here, not at 2 GiB.
+    found.format = format_of_bytes(file.read_to(magic_bytes));
+    if (found.format.empty()) throw ReadError(path + ": not an EXR or KTX2 file");
+    // A table's values are at most max_table_bytes; a file holds them and its header.
+    const std::string bytes = file.read_all(max_table_bytes + (uint64_t(1) << 20));
+    if (found.format == "exr") {
+      t = decode_exr(bytes, path, &found.pixels);
+    } else {
+      t = decode_ktx2(std::vector<uint8_t>(bytes.begin(), bytes.end()), path, &found.pixels);
+    }
+  } catch (const InputError& e) {
+    throw ReadError(e.what());
   }
   for (size_t i = 0; i < t.values.size(); ++i) {
     if (std::isfinite(t.values[i])) continue;
     throw ReadError(one_line(path + ": channel " + t.channels[i % t.channel_count()].name + " is " +
                              (std::isnan(t.values[i]) ? "NaN" : "infinite") + " at texel " + t.texel_label(i / t.channel_count())));
   }
+  if (facts) *facts = found;
   return t;
 }
 

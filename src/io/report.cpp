@@ -11,14 +11,17 @@ TableReport report_of(const Table& t) {
   TableReport r;
   r.name = t.name;
   r.kind = t.kind;
-  r.size = std::to_string(t.width()) + (t.axes.size() > 1 ? "x" + std::to_string(t.height()) : "");
+  for (const Axis& a : t.axes) {  // every axis, 3-D too
+    if (!r.size.empty()) r.size += 'x';
+    r.size += std::to_string(a.size);
+  }
   r.method = t.method;
   r.error_estimate = t.max_error();
   r.integration_ms = t.integration_ms;
   return r;
 }
 
-std::string summary_text(const std::vector<TableReport>& tables) {
+std::string summary_text(const std::vector<TableReport>& tables, const std::string& output_dir) {
   size_t wn = 5, wk = 4, ws = 4, wm = 6;
   for (const TableReport& r : tables) {
     wn = std::max(wn, r.name.size()), wk = std::max(wk, r.kind.size());
@@ -34,7 +37,10 @@ std::string summary_text(const std::vector<TableReport>& tables) {
                   r.method.c_str(), r.error_estimate, r.integration_ms);
     out += line;
   }
-  return out;
+  if (output_dir.empty()) return out;
+  const std::string dir = output_dir.back() == '/' ? output_dir : output_dir + "/";
+  return out + "wrote " + std::to_string(tables.size()) + (tables.size() == 1 ? " table" : " tables") + " and manifest.json to " +
+         dir + "\n";
 }
 
 std::string report_json(const std::vector<TableReport>& tables) {

@@ -20,6 +20,11 @@ std::string output_path(const TableSpec& spec, Format f, const std::string& dir)
 std::vector<std::string> write_table(const Table& t, const TableSpec& spec, const std::string& dir,
                                      const PreviewOptions& preview) {
   ensure_directory(dir);
+  return write_table_into(t, spec, dir, preview);
+}
+
+std::vector<std::string> write_table_into(const Table& t, const TableSpec& spec, const std::string& dir,
+                                          const PreviewOptions& preview) {
   std::vector<std::string> written;
   for (Format f : spec.formats) {
     throw_if_stopped();  // SIGINT/SIGTERM: stop between files, never inside one

@@ -12,14 +12,24 @@ namespace brdfbake {
 
 namespace fs = std::filesystem;
 
+std::string installed_data_directory(const std::string& executable) {
+  if (executable.empty()) return "";
+  const fs::path bin = fs::path(executable).parent_path();
+  if (bin.filename() != "bin") return "";
+  const fs::path data = bin.parent_path() / "share" / "brdfbake";
+  std::error_code ec;
+  return fs::is_directory(data, ec) ? data.string() : "";
+}
+
 std::vector<std::string> preset_directories(const std::string& executable) {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("BRDFBAKE_PRESETS"); env && *env) dirs.push_back(env);
+  // An installed binary's own presets first: the source tree it was built from may have moved on.
+  if (const std::string installed = installed_data_directory(executable); !installed.empty()) {
+    dirs.push_back((fs::path(installed) / "presets").string());
+  }
   // The source tree, known at build time: BRDFBAKE_DEFAULT_OCIO is SOURCE/configs/ocio/config.ocio.
   dirs.push_back((fs::path(BRDFBAKE_DEFAULT_OCIO).parent_path().parent_path() / "presets").string());
-  if (!executable.empty()) {
-    dirs.push_back((fs::path(executable).parent_path().parent_path() / "share" / "brdfbake" / "presets").string());
-  }
   return dirs;
 }
 

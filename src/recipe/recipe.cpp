@@ -10,8 +10,10 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "brdfbake/io/input_file.h"
 #include "brdfbake/io/ktx2.h"
 #include "brdfbake/tables/combine.h"
+#include "brdfbake/tables/ladder.h"
 
 namespace brdfbake {
 
@@ -19,6 +21,15 @@ namespace {
 
 constexpr int min_size = 2, max_size = 4096, max_size_3d = 256;
 constexpr double min_lookup_tolerance = 2e-5;  ///< size = "auto" (see where it is checked)
+/// Recipes are a few kB (the largest preset is 2 kB); the recipe fuzzer runs inputs up to this size.
+constexpr size_t max_recipe_bytes = 65536;
+/// Keys, tables and arrays nest a few levels in a recipe ([[table.channel]] is 2); toml++ recurses
+/// once per level, and 40 000 (an 80 kB dotted key or table header) overflowed its stack.
+constexpr int max_recipe_nesting = 32;
+
+/// The smallest tolerance method = "auto" can be asked for: the error the ladder's finest level
+/// measured for the kind on the default tables (tables/ladder.h).
+double reachable_tolerance(TableKind kind) { return quadrature_ladder().back().expected_error(kind); }
 
 /// Edit distance, for "did you mean".
 size_t distance(const std::string& a, const std::string& b) {
@@ -42,6 +53,74 @@ std::string one_of(const std::vector<std::string>& allowed) {
     s += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
   }
   return s;
+}
+
+/// The index of the character that ends the string starting at text[at] (a quote): TOML's basic
+/// ("...", escapes) and literal ('...') strings, and their multi-line forms ("""...""", '''...''');
+/// text.size() if it never ends. An unterminated one-line string ends before its line's newline.
+size_t string_end(std::string_view text, size_t at) {
+  const char quote = text[at];
+  const std::string triple(3, quote);
+  const bool basic = quote == '"', multi_line = text.substr(at, 3) == triple;
+  for (size_t i = at + (multi_line ? 3 : 1); i < text.size(); ++i) {
+    if (basic && text[i] == '\\') {
+      ++i;  // the escaped character, a quote included
+    } else if (!multi_line) {
+      if (text[i] == quote) return i;
+      if (text[i] == '\n') return i - 1;  // unterminated: toml++ reports it
+    } else if (text.substr(i, 3) == triple) {
+      // Up to two more quotes belong to the string ("""a""""" is a"): it ends at the last.
+      size_t end = i + 2;
+      while (end + 1 < text.size() && end < i + 4 && text[end + 1] == quote) ++end;
+      return end;
+    }
+  }
+  return text.size();
+}
+
+/// The line on which `text` first nests deeper than `limit`, or 0 if it never does. Outside strings
+/// and comments, the depth is the open brackets ([ and {: tables, arrays, inline tables) plus the
+/// dots of the dotted key each of them and the current line are in: at least toml++'s depth (a
+/// float's point counts too, which only overstates it by one).
+int line_nested_beyond(std::string_view text, int limit) {
+  std::vector<int> saved_dots;  // per open bracket, the dots of the key it opened in
+  int outer = 0, dots = 0, line = 1;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"' || c == '\'') {
+      const size_t end = std::min(string_end(text, i), text.size() - 1);
+      line += static_cast<int>(std::count(text.begin() + i, text.begin() + end + 1, '\n'));
+      i = end;
+    } else if (c == '#') {
+      i = std::min(text.find('\n', i), text.size()) - 1;  // the newline ends the comment
+    } else if (c == '\n' || c == ',') {
+      line += c == '\n';
+      dots = 0;
+    } else if (c == '.') {
+      ++dots;
+    } else if (c == '[' || c == '{') {
+      saved_dots.push_back(dots);
+      outer += dots + 1, dots = 0;
+    } else if ((c == ']' || c == '}') && !saved_dots.empty()) {
+      dots = saved_dots.back();
+      outer -= dots + 1;
+      saved_dots.pop_back();
+    }
+    if (outer + dots > limit) return line;
+  }
+  return 0;
+}
+
+/// Refuses, before toml++ parses it, a recipe larger or deeper than any recipe is.
+void check_recipe_limits(std::string_view text, const std::string& path) {
+  if (text.size() > max_recipe_bytes) {
+    throw RecipeError(one_line(path + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                               std::to_string(max_recipe_bytes) + " a recipe may hold"));
+  }
+  if (const int line = line_nested_beyond(text, max_recipe_nesting)) {
+    throw RecipeError(one_line(path + ":" + std::to_string(line) + ": keys, tables and arrays nest more than " +
+                               std::to_string(max_recipe_nesting) + " levels deep"));
+  }
 }
 
 /// Reads one recipe, keeping the file name and the line of every message.
@@ -142,6 +221,14 @@ class Reader {
     s.tolerance = positive(t, "tolerance", where);
     if (t.get("tolerance") && s.method != Method::automatic) {
       fail(t.get("tolerance"), "key 'tolerance' in " + where + " applies only to method = \"auto\"");
+    }
+    // The rule of lookup_tolerance too: a tolerance no bake can meet is refused before baking,
+    // naming the floor (here what the ladder's finest level measured on the default tables).
+    if (const double floor = reachable_tolerance(s.kind); t.get("tolerance") && s.tolerance < floor) {
+      fail(t.get("tolerance"), "key 'tolerance' in " + where + " is " + format_number(s.tolerance, 3) + ", below " +
+                                   format_number(floor, 2) + ", which the finest quadrature level (" +
+                                   quadrature_ladder().back().name + ") reaches for kind " + name(s.kind) +
+                                   ": no bake would meet it");
     }
     for (const char* key : {"sampler", "points", "samples", "replicas", "seed", "arithmetic"}) {
       if (t.get(key) && s.method != Method::mc) {
@@ -252,6 +339,22 @@ class Reader {
     s.ior.min_x = lo, s.ior.max_x = hi;
   }
 
+  /// The glass keys of refraction: transmission_masking (the old name "uncorrelated" is refused:
+  /// it said G1(i) G1(o) while the form was pbrt's) and smooth_refraction_within.
+  void transmission(const toml::table& t, TableSpec& s, const std::string& where) const {
+    if (const toml::node* n = t.get("transmission_masking"); n && n->value<std::string>() == "uncorrelated") {
+      fail(n, "key 'transmission_masking' in " + where + " is 'uncorrelated', a name no longer used (it computed "
+              "1 / (1 + Lambda_i + Lambda_o)): expected " + one_of(transmission_masking_names()) +
+              " (\"pbrt-cycles\" is that form, \"separable\" is G1(i) G1(o))");
+    }
+    s.transmission = static_cast<TransmissionMasking>(choice(t, "transmission_masking", transmission_masking_names(), 0, where));
+    if (const toml::node* n = t.get("smooth_refraction_within")) {
+      const double v = n->is_number() ? n->value<double>().value() : -1;
+      if (!(v >= 0 && v < 1)) fail(n, "key 'smooth_refraction_within' in " + where + " must be a number in [0, 1) (Cycles: 1e-4)");
+      s.smooth_refraction_within = v;
+    }
+  }
+
   /// The keys of the kinds beyond dfg, energy, eavg and g1.
   void kind_options(const toml::table& t, TableSpec& s, const std::string& where) const {
     const TableKind k = s.kind;
@@ -262,10 +365,10 @@ class Reader {
     only_for(t, "ior_clamp", {TableKind::favg, TableKind::glass, TableKind::glass_eavg}, k, where);
     only_for(t, "transmission_masking", {TableKind::glass, TableKind::glass_eavg}, k, where);
     only_for(t, "side", {TableKind::glass, TableKind::glass_eavg}, k, where);
+    only_for(t, "smooth_refraction_within", {TableKind::glass, TableKind::glass_eavg}, k, where);
     s.visibility = static_cast<SheenVisibility>(choice(t, "visibility", {"gltf-fit", "smith", "ashikhmin"}, 0, where));
     s.fresnel = static_cast<FresnelModel>(choice(t, "fresnel", {"dielectric", "schlick"}, 0, where));
-    s.transmission = static_cast<TransmissionMasking>(
-        choice(t, "transmission_masking", {"height-correlated", "uncorrelated"}, 0, where));
+    transmission(t, s, where);
     s.side = static_cast<GlassSide>(choice(t, "side", {"enter", "leave"}, 0, where));
     s.ior.grid = s.grid;
     s.ior.mapping = choice(t, "ior_mapping", {"linear", "f0-sqrt"}, 0, where) == 0 ? Mapping::linear : Mapping::f0_sqrt;
@@ -361,7 +464,7 @@ class Reader {
     return {"name", "kind", "size", "distribution", "masking", "roughness_axis", "grid",
             "layout", "precision", "formats", "method", "tolerance", "sampler", "points", "lookup_tolerance", "lookup_min_nov",
             "samples", "replicas", "seed", "arithmetic", "visibility", "fresnel", "ior", "ior_mapping",
-            "transmission_masking", "side", "transpose", "min_mu", "compat_shipped", "ior_clamp", "ktx2_format"};
+            "transmission_masking", "side", "smooth_refraction_within", "transpose", "min_mu", "compat_shipped", "ior_clamp", "ktx2_format"};
   }
 
   /// Keys of a multi-channel table that set its shared axes and storage: table-level only.
@@ -590,6 +693,7 @@ class Reader {
 }  // namespace
 
 Recipe parse_recipe(const std::string& text, const std::string& path) {
+  check_recipe_limits(text, path);
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -601,11 +705,15 @@ Recipe parse_recipe(const std::string& text, const std::string& path) {
 }
 
 Recipe load_recipe(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RecipeError(path + ": cannot read the recipe file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_recipe(text.str(), path);
+  std::string text;
+  try {
+    text = read_input(path, max_recipe_bytes, "the recipe file");  // /dev/zero stops here
+  } catch (const InputError& e) {
+    throw RecipeError(e.what());
+  }
+  return parse_recipe(text, path);
 }
+
+size_t edit_distance(const std::string& a, const std::string& b) { return distance(a, b); }
 
 }  // namespace brdfbake

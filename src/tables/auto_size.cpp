@@ -66,7 +66,40 @@ LookupError lookup_error(const Table& t, const Table& truth, Precision storage, 
   return e;
 }
 
-Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress) {
+namespace {
+
+std::string size_text(const std::vector<int>& size) {
+  std::string s;
+  for (int n : size) {
+    if (!s.empty()) s += 'x';
+    s += std::to_string(n);
+  }
+  return s;
+}
+
+/// The smallest power-of-two size (up to max_size) at which an error of `error` at `n` falls to
+/// `tolerance`, where the error falls like 1/N^2 (bilinear interpolation of a smooth function).
+int predicted_size(int n, double error, double tolerance) {
+  const double needed = n * std::sqrt(error / tolerance);
+  int m = n;
+  while (m < max_size && m < needed) m *= 2;
+  return m;
+}
+
+}  // namespace
+
+std::string auto_size_note(const std::vector<int>& size, Precision storage, double error, double tolerance, bool last) {
+  const int n = size.front();
+  std::string s = size_text(size) + " " + name(storage) + ": lookup error " + format_number(error, 2);
+  if (error <= tolerance) return s + " <= " + format_number(tolerance, 2) + ": chosen";
+  s += " > " + format_number(tolerance, 2);
+  if (last) return s + ": stopping here, the tolerance is not met";
+  const int predicted = predicted_size(n, error, tolerance);
+  std::vector<int> at(size.size(), predicted), next(size.size(), 2 * n);
+  return s + "; falling like 1/N^2, about " + size_text(at) + " meets it; next " + size_text(next);
+}
+
+Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress, const AutoSizeObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   const bool one_d = spec.size.size() == 1;
   TableSpec s = spec;
@@ -81,8 +114,10 @@ Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress) {
   };
   std::vector<double> history;
   for (int n = 4;; n *= 2) {
-    Table t = bake(sized(n, spec.grid), progress);
-    const Table truth = bake(sized(4 * n + 1, Grid::node), progress);
+    const TableSpec trial = sized(n, spec.grid), reference = sized(4 * n + 1, Grid::node);
+    const auto reporter = [&](const std::string& stage) { return observer.stage ? observer.stage(stage) : progress; };
+    Table t = bake(trial, reporter("trial " + size_text(trial.size)));
+    const Table truth = bake(reference, reporter("reference " + size_text(reference.size) + " for " + size_text(trial.size)));
     const LookupError as_float = lookup_error(t, truth, Precision::float32, spec.lookup_min_nov);
     const LookupError as_half = lookup_error(t, truth, Precision::half, spec.lookup_min_nov);
     const bool half_ok = spec.auto_precision && as_half.inside <= spec.lookup_tolerance;
@@ -92,8 +127,10 @@ Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress) {
     // table and the error need not fall), the error fell by less than a quarter over two doublings.
     const bool stalled = n >= 64 && err.inside > 0.75 * history[history.size() - 2];
     history.push_back(err.inside);
-    if (err.inside <= spec.lookup_tolerance || n == max_size || stalled) {
-      const std::string size = std::to_string(n) + (one_d ? "" : "x" + std::to_string(n));
+    const bool last = err.inside <= spec.lookup_tolerance || n == max_size || stalled;
+    if (observer.log) observer.log(auto_size_note(trial.size, chosen, err.inside, spec.lookup_tolerance, last));
+    if (last) {
+      const std::string size = size_text(trial.size);
       t.attributes.push_back({"auto_size", "size = auto, lookup_tolerance " + format_number(spec.lookup_tolerance, 3) +
                                                ": chose " + size + " " + name(chosen) + "; bilinear lookup error " +
                                                format_number(err.inside, 3) + " where the GPU interpolates and NoV >= " +

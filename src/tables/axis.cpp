@@ -8,8 +8,17 @@
 
 namespace brdfbake {
 
+namespace {
+
+/// The coordinate of sample i with the shift, before the clamp.
+double shifted_coordinate(const Axis& a, int i) {
+  return a.grid == Grid::texel_center ? (i + 0.5 + a.shift) / a.size : (i + a.shift) / (a.size - 1);
+}
+
+}  // namespace
+
 double Axis::coordinate(int i) const {
-  const double x = grid == Grid::texel_center ? (i + 0.5 + shift) / size : (i + shift) / (size - 1);
+  const double x = shifted_coordinate(*this, i);
   return plain() ? x : std::clamp(x, min_x, max_x);
 }
 
@@ -64,6 +73,13 @@ std::string Axis::sampling_text() const {
     const std::string at = grid == Grid::texel_center ? "(i + " + format_number(0.5 + shift) + ") / " + n
                                                       : "(i + " + format_number(shift) + ") / " + std::to_string(size - 1);
     s += ", but computed at x = " + at + " (shifted " + format_number(shift) + " texel, as Filament's shipped table)";
+    // The shifted coordinates past the end are clamped to it (cmgen saturates them): say which.
+    int past = 0;
+    for (int i = 0; i < size; ++i) past += shifted_coordinate(*this, i) > max_x;
+    if (past == 1) s += ", the last sample (i = " + std::to_string(size - 1) + ") clamped to x = " + format_number(max_x);
+    if (past > 1) {
+      s += ", the last " + std::to_string(past) + " samples (i >= " + std::to_string(size - past) + ") clamped to x = " + format_number(max_x);
+    }
   }
   if (min_x != 0 || max_x != 1) s += ", x clamped to [" + format_number(min_x) + ", " + format_number(max_x) + "]";
   return s;

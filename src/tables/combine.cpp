@@ -36,7 +36,8 @@ std::string source_key(const TableSpec& s) {
   const Axis& ior = s.ior;
   return k + " " + name(s.grid) + " " + name(s.roughness) + " " + format_number(s.min_mu, 17) + (s.compat_shipped ? " shipped" : "") +
          (s.transposed ? " transposed" : "") + " ior " + name(ior.mapping) + " " + format_number(ior.lo, 17) + " " +
-         format_number(ior.hi, 17) + " " + format_number(ior.min_x, 17) + " " + format_number(ior.max_x, 17);
+         format_number(ior.hi, 17) + " " + format_number(ior.min_x, 17) + " " + format_number(ior.max_x, 17) +
+         " smooth " + format_number(s.smooth_refraction_within, 17);
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/constants.h"
 #include "brdfbake/physics/disney.h"
@@ -90,6 +91,7 @@ Table bake_diffuse(const TableSpec& spec, const ProgressFn& progress) {
       [&](int i) {
         const double mu_v = t.axes[0].parameter_at(i);
         for (int j = 0; j < t.height(); ++j) {
+          throw_if_stopped();  // per texel: a column of 4096 can take seconds
           const double r = std::sqrt(t.axes[1].parameter_at(j));  // linearRoughness = sqrt(alpha)
           const double value = diffuse_albedo(high, mu_v, r);
           t.at(i, j, 0) = value;

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/smith_lambda.h"
 #include "brdfbake/physics/charlie.h"
 #include "brdfbake/physics/microfacet.h"
@@ -111,6 +112,7 @@ Table bake_g1(const TableSpec& spec, const ProgressFn& progress) {
         const double mu = t.axes[0].parameter_at(i);
         double dev = 0;
         for (int j = 0; j < t.height(); ++j) {
+          throw_if_stopped();  // per texel: a column of 4096 can take seconds
           const double alpha = t.axes[1].parameter_at(j);
           double lambda = 0, err = 0;
           if (mu == 0 && alpha > 0) {

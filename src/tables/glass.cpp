@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/dielectric.h"
 #include "brdfbake/physics/fresnel.h"
@@ -40,6 +41,7 @@ struct Texel {
   GlassModel model;
   double mu, s, theta_v;  ///< n.v, sin(theta_v), theta_v
   double alpha, eta, c_crit;
+  bool smooth_refraction;  ///< |eta - 1| within the model's smooth_refraction_within
   double mu_lambda_v;  ///< mu Lambda(v), finite at mu = 0
   double log_gamma_v;  ///< ln Gamma(1 + Lambda(v)), the Beta masking's factor of v (one lgamma less per node)
   /// The n.h below which D is dropped: 0 for GGX; for Beckmann where D (n.h) < e^-45 / (pi
@@ -92,14 +94,18 @@ double reflection_masking_over_mu(const Texel& t, double lz) {
 
 /// G2 / mu of refraction for n.t = tz < 0, finite at mu = 0 (where the Beta form vanishes).
 double transmission_masking_over_mu(const Texel& t, double tz) {
-  if (t.model.masking_only_full_sphere) return 1 / (t.mu + t.mu_lambda_v);
+  const double g1v_over_mu = 1 / (t.mu + t.mu_lambda_v);
+  if (t.model.masking_only_full_sphere) return g1v_over_mu;
   if (tz >= 0) return 0;
   const double mu_lambda_t = mu_Lambda(t.model.distribution, -tz, t.alpha);
-  if (t.model.transmission == TransmissionMasking::uncorrelated) {
-    return 1 / (t.mu + t.mu_lambda_v + mu_lambda_t * (t.mu / -tz));
+  switch (t.model.transmission) {
+    case TransmissionMasking::pbrt_cycles: return 1 / (t.mu + t.mu_lambda_v + mu_lambda_t * (t.mu / -tz));
+    case TransmissionMasking::separable: return g1v_over_mu * G1(t.model.distribution, -tz, t.alpha);
+    case TransmissionMasking::height_correlated:
+      if (t.mu == 0 || !std::isfinite(t.log_gamma_v)) return 0;
+      return dielectric::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
   }
-  if (t.mu == 0 || !std::isfinite(t.log_gamma_v)) return 0;
-  return dielectric::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
+  return 0;
 }
 
 /// Appends `rule` mapped to [a, b], its nodes clustered quadratically at the flagged ends
@@ -234,8 +240,13 @@ double psi_integral(const Texel& t, const Rule1D& gl, double c, double w, std::p
   return 2 * sum;
 }
 
+/// What part_at_order integrates: E_R, E_T, or what a smooth refraction loses to reflection,
+/// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
+enum class Part { reflection, transmission, smooth_loss };
+
 /// The part's integral at one order: outer rule in c, inner in psi.
-double part_at_order(const Texel& t, bool transmission, const Rule1D& gl, const std::vector<Break>& breaks) {
+double part_at_order(const Texel& t, Part part, const Rule1D& gl, const std::vector<Break>& breaks) {
+  const bool transmission = part == Part::transmission;
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
@@ -250,9 +261,13 @@ double part_at_order(const Texel& t, bool transmission, const Rule1D& gl, const 
       inner = (1 - f) * psi_integral(t, gl, c, w, transmission_range(t, c, w), [&](double hz) {
         return D(d, hz, t.alpha) * transmission_masking_over_mu(t, -t.mu / t.eta + k * hz);
       });
-    } else {
+    } else if (part == Part::reflection) {
       inner = f * psi_integral(t, gl, c, w, reflection_range(t, c, w), [&](double hz) {
         return D(d, hz, t.alpha) * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz));
+      });
+    } else {
+      inner = f * psi_integral(t, gl, c, w, {0, psi_above(t, c, w, t.z_floor)}, [&](double hz) {
+        return D(d, hz, t.alpha) / (t.mu + t.mu_lambda_v);
       });
     }
     sum += outer.w[i] * c * inner;
@@ -265,7 +280,8 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
   const double s = std::sqrt(sin2_of(mu));
   const double z_floor = model.distribution == Distribution::beckmann ? 1 / std::sqrt(1 + 45 * alpha * alpha) : 0;
   const double mu_lambda_v = mu_Lambda(model.distribution, mu, alpha);
-  return {model, mu, s, std::atan2(s, mu), alpha, eta, dielectric::critical_cos(eta),
+  const bool smooth = std::abs(eta - 1) < model.smooth_refraction_within;
+  return {model, mu, s, std::atan2(s, mu), alpha, eta, dielectric::critical_cos(eta), smooth,
           mu_lambda_v, mu > 0 ? dielectric::log_gamma(1 + mu_lambda_v / mu) : INFINITY, z_floor, std::max(mu, 0.01)};
 }
 
@@ -286,16 +302,20 @@ Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta,
   const Texel t = texel_of(model, mu, alpha, eta);
   const Orders o = orders_at(level);
   for (int part = 0; part < 2; ++part) {
+    // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
+    // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
+    // own sum of the visible normals is off by ~4e-12 at its finest level).
+    const Part p = part == 0 ? Part::reflection : t.smooth_refraction ? Part::smooth_loss : Part::transmission;
     const std::vector<Break> breaks = edges(t, part == 1);
-    const double high = part_at_order(t, part == 1, gauss_legendre(o.high), breaks);
-    e.value[part] = high;
+    const double high = part_at_order(t, p, gauss_legendre(o.high), breaks);
+    e.value[part] = p == Part::smooth_loss ? 1 - high : high;
     if (!with_error) continue;
     // Two lower orders, lest one of them agree with the value by chance (a sign change of its
     // error): on 12^3 GGX tables against the finest level, |high - low| or |high - lower| alone
     // fall short of the true error (by up to 15x) at a few texels of the cheaper levels.
-    const double low = part_at_order(t, part == 1, gauss_legendre(o.low), breaks);
-    const double lower = part_at_order(t, part == 1, gauss_legendre(o.low - 1), breaks);
-    e.error[part] = std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * high;
+    const double low = part_at_order(t, p, gauss_legendre(o.low), breaks);
+    const double lower = part_at_order(t, p, gauss_legendre(o.low - 1), breaks);
+    e.error[part] = std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * e.value[part];
   }
   return e;
 }
@@ -306,15 +326,20 @@ Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, doubl
   return albedo(model, mu, alpha, eta, level, true);
 }
 
+GlassModel glass_model(const TableSpec& spec) {
+  return {spec.distribution, spec.masking, spec.transmission, false, spec.smooth_refraction_within};
+}
+
+double glass_eta(const TableSpec& spec, double ior) { return spec.side == GlassSide::enter ? ior : 1 / ior; }
+
 namespace {
 
-GlassModel model_of(const TableSpec& spec) { return {spec.distribution, spec.masking, spec.transmission, false}; }
-
-double eta_of(const TableSpec& spec, double ior) { return spec.side == GlassSide::enter ? ior : 1 / ior; }
-
+/// The IOR axis of a glass table. Entering, its parameter is the relative eta; leaving, the
+/// relative eta is 1 / IOR, and the axis says so.
 Axis ior_axis_of(const TableSpec& spec, int size) {
   Axis a = spec.ior;
   a.size = size;
+  if (spec.side == GlassSide::leave) a.name = "IOR (leaving: relative eta = 1 / IOR)", a.parameter = "IOR";
   return a;
 }
 
@@ -336,9 +361,34 @@ std::string rule_description(int level) {
          std::to_string(o.low) + " or " + std::to_string(o.low - 1) + " nodes| + rounding (level " + quadrature_ladder()[level].name + ")";
 }
 
+/// The refraction masking G2_T of a form, written out with its source.
+std::string transmission_form(TransmissionMasking m) {
+  switch (m) {
+    case TransmissionMasking::height_correlated:
+      return "G2_T = B(1 + Lambda(v), 1 + Lambda(t)) = Gamma(1 + Lambda(v)) Gamma(1 + Lambda(t)) / Gamma(2 + Lambda(v) + "
+             "Lambda(t)), the height-correlated Beta form of refraction (Heitz 2014 eq. 101)";
+    case TransmissionMasking::separable:
+      return "G2_T = G1(v) G1(t) = 1 / ((1 + Lambda(v)) (1 + Lambda(t))), separable (Walter 2007 eq. 23)";
+    case TransmissionMasking::pbrt_cycles:
+      return "G2_T = 1 / (1 + Lambda(v) + Lambda(t)), the height-correlated form of reflection, which pbrt-v4 "
+             "(DielectricBxDF) and Blender Cycles (bsdf_microfacet_eval, bsdf_microfacet_sample) use for refraction too";
+  }
+  return "?";
+}
+
 void describe(Table& t, const TableSpec& spec, const std::string& method) {
   t.method = "quadrature";
   t.attributes.push_back({"method", method});
+  t.attributes.push_back({"transmission_masking.form", transmission_form(spec.transmission)});
+  if (spec.smooth_refraction_within > 0) {
+    t.attributes.push_back({"smooth_refraction_within",
+                            format_number(spec.smooth_refraction_within) + ": where |eta - 1| < " +
+                                format_number(spec.smooth_refraction_within) +
+                                ", refraction is a smooth interface's: every visible normal passes 1 - F(v.h), E_T = 1 - "
+                                "integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals (no masking of t), as Cycles' "
+                                "bsdf_microfacet_sample: \"If "
+                                "the IOR is close enough to 1.0, just treat the interaction as specular\" (1e-4)"});
+  }
   t.attributes.push_back({"albedo", "flux albedo (importance transport, no 1 / eta^2): E_R = integral F(v.h) G2_R D (v.h) / mu "
                                     "dh over h whose mirror direction is above the horizon, E_T = integral (1 - F) G2_T D "
                                     "(v.h) / mu dh over h refracting below it; exact dielectric Fresnel with total "
@@ -368,6 +418,7 @@ Rule1D mu_rule(const Rule1D& gl, double alpha, double eta) {
 Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, double eta, int level, bool with_error) {
   Estimate<2> sum;
   for (int i = 0; i < outer.size(); ++i) {
+    throw_if_stopped();  // per node (a texel's albedo): one average can take minutes at the finest level
     const Estimate<2> e = albedo(m, outer.x[i], alpha, eta, level, with_error);
     for (int c = 0; c < 2; ++c) {
       sum.value[c] += 2 * outer.x[i] * outer.w[i] * e.value[c];
@@ -396,11 +447,11 @@ Table bake_glass(const TableSpec& spec, const ProgressFn& progress) {
                        {spec_mu_axis(spec), spec_roughness_axis(spec),
                         ior_axis_of(spec, spec.size[2])},
                        albedo_channels);
-  const GlassModel m = model_of(spec);
+  const GlassModel m = glass_model(spec);
   const int nx = t.width(), ny = t.height(), level = spec.level();
   parallel_items(nx * ny * t.depth(), [&](int i) {
     const int x = i % nx, y = i / nx % ny, z = i / nx / ny;
-    const double eta = eta_of(spec, t.axes[2].parameter_at(z));
+    const double eta = glass_eta(spec, t.axes[2].parameter_at(z));
     store(t, i, glass_albedo(m, t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, level));
   }, progress);
   describe(t, spec, rule_description(level));
@@ -413,10 +464,10 @@ Table bake_glass_eavg(const TableSpec& spec, const ProgressFn& progress) {
                        {{"E_R_avg", "2 integral_0^1 E_R(mu) mu dmu"},
                         {"E_T_avg", "2 integral_0^1 E_T(mu) mu dmu"},
                         {"E_avg", "2 integral_0^1 E(mu) mu dmu, E = E_R + E_T"}});
-  const GlassModel m = model_of(spec);
+  const GlassModel m = glass_model(spec);
   const int nx = t.width(), level = spec.level();
   parallel_items(nx * t.height(), [&](int i) {
-    const double eta = eta_of(spec, t.axes[1].parameter_at(i / nx));
+    const double eta = glass_eta(spec, t.axes[1].parameter_at(i / nx));
     store(t, i, glass_average(m, t.axes[0].parameter_at(i % nx), eta, level));
   }, progress);
   const Orders o = orders_at(level);

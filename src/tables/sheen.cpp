@@ -6,7 +6,9 @@
 //   E = integral_0^1 W(mu_l) P(mu_l) dmu_l,   P(mu_l) = integral_0^{2 pi} D(h) dphi,
 //
 //   W = n.l V = mu_l / (4 (mu_l + mu - mu_l mu))      ashikhmin (Neubelt & Pettineo 2013)
-//   W = G2 / (4 mu) = 1 / (4 (mu (1 + L(l)) + mu L(v)))  gltf_fit, smith (Heitz 2014 eq. 99)
+//   W = G2 / (4 mu) = 1 / (4 (mu (1 + L(l)) + mu L(v)))  smith (Heitz 2014 eq. 99)
+//   W = min(G2 / (4 mu), mu_l)                          gltf_fit: glTF-Sample-Viewer's V_Sheen
+//                                                       clamps V = G2 / (4 mu mu_l) to [0, 1]
 //
 // h = (v + l) / |v + l| has tan^2(theta_h) = H / Z with H = (s - s_l)^2 + 4 s s_l cos^2(phi/2)
 // (s = sin theta_v, s_l = sin theta_l) and Z = (mu + mu_l)^2, so D depends on sin^2 = H / (H + Z)
@@ -21,8 +23,9 @@
 // (phi_level): there h swings towards the normal, where D = sin^(1/r) has a cone unless 1/(2r)
 // is an integer. The cone also makes P(mu_l) non-smooth at mu_l = mu, ~ |mu_l - mu|^(1/r + 1):
 // in those rows each texel replaces the panels next to mu by sub-panels halved towards it, with
-// Lambda interpolated on the panel's own nodes (cone_nodes). Two orders on the same panels give
-// the value and the estimate; mu = 0 and r = 0 are closed forms.
+// Lambda interpolated on the panel's own nodes (panel_nodes). The clamp of gltf_fit puts a kink
+// in W where V = 1 (clamp_kinks): a texel splits the panels holding one there. Two orders on the
+// same panels give the value and the estimate; mu = 0 and r = 0 are closed forms.
 #include "brdfbake/tables/sheen.h"
 
 #include <algorithm>
@@ -32,6 +35,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/integrate/smith_lambda.h"
 #include "brdfbake/physics/charlie.h"
@@ -211,20 +215,34 @@ Row make_row(const TableSpec& spec, double r, double finest0, const SheenOrder& 
   return row;
 }
 
-/// The nodes of order k that replace panel p near the cone: sub-panels halved `levels` times
-/// towards mu (or towards the panel's end nearest mu), where P(mu_l) ~ |mu_l - mu|^(1/r + 1).
+/// `panels` with every panel that holds one of `cuts` inside split there.
+std::vector<Panel> split_at(const std::vector<Panel>& panels, const std::vector<double>& cuts) {
+  std::vector<Panel> out;
+  for (Panel p : panels) {
+    for (const double x : cuts) {
+      if (x > p.a && x < p.b) out.push_back({p.a, x}), p.a = x;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// The nodes of order k that replace panel p for one texel: near the cone (cone_levels > 0),
+/// sub-panels halved that many times towards mu (or towards the panel's end nearest mu), where
+/// P(mu_l) ~ |mu_l - mu|^(1/r + 1); split at the kinks of W inside it (`kinks`, ascending).
 /// Lambda there: the exact one interpolated on the panel's own nodes (analytic inside it), the
 /// fit in closed form.
-std::vector<LightNode> cone_nodes(const TableSpec& spec, const Row& row, int k, int p, double mu, int levels,
-                                  const std::vector<double>& bary) {
+std::vector<LightNode> panel_nodes(const TableSpec& spec, const Row& row, int k, int p, double mu, int cone_levels,
+                                   const std::vector<double>& kinks, const std::vector<double>& bary) {
   const Panel& panel = row.panels[p];
   const double focus = std::clamp(mu, panel.a, panel.b), h = panel.b - panel.a;
   std::vector<Panel> sub;
-  if (focus > panel.a) sub = graded_panels(panel.a, focus, focus, std::ldexp(focus - panel.a, -levels), h);
-  if (focus < panel.b) {
-    for (const Panel& q : graded_panels(focus, panel.b, focus, std::ldexp(panel.b - focus, -levels), h)) sub.push_back(q);
+  if (cone_levels == 0) sub = {panel};
+  if (cone_levels > 0 && focus > panel.a) sub = graded_panels(panel.a, focus, focus, std::ldexp(focus - panel.a, -cone_levels), h);
+  if (cone_levels > 0 && focus < panel.b) {
+    for (const Panel& q : graded_panels(focus, panel.b, focus, std::ldexp(panel.b - focus, -cone_levels), h)) sub.push_back(q);
   }
-  const Rule1D rule = composite(gauss_legendre(row.n[k]), sub);
+  const Rule1D rule = composite(gauss_legendre(row.n[k]), split_at(sub, kinks));
   const LightNode* own = &row.nodes[k][static_cast<size_t>(p) * row.n[k]];
   std::vector<double> mu_lambda(row.n[k]), mu_error(row.n[k]);
   for (int i = 0; i < row.n[k]; ++i) mu_lambda[i] = own[i].mu * own[i].lambda, mu_error[i] = own[i].mu * own[i].lambda_error;
@@ -266,7 +284,33 @@ struct ViewTerms {
 /// W(mu_l) of the visibility (see the top of the file) and |dW / dLambda| = 4 mu W^2.
 double weight(SheenVisibility vis, const ViewTerms& v, const LightNode& l) {
   if (vis == SheenVisibility::ashikhmin) return l.mu * charlie::V_neubelt(v.mu, l.mu);
-  return 1 / (4 * (v.mu * (1 + l.lambda) + v.mu_lambda));
+  const double w = 1 / (4 * (v.mu * (1 + l.lambda) + v.mu_lambda));
+  return vis == SheenVisibility::gltf_fit ? std::min(w, l.mu) : w;  // glTF-Sample-Viewer clamps V to 1
+}
+
+/// Where glTF's clamped V reaches 1 in n.l for a view: the roots of 4 mu mu_l (1 + L(v) + L(l))
+/// = 1, where W = min(G2 / (4 mu), mu_l) has its kink; ascending. Each panel of the row is
+/// scanned at 8 steps for a sign change, and the root bisected to rounding.
+std::vector<double> clamp_kinks(const Row& row, const ViewTerms& v) {
+  auto f = [&](double x) { return 4 * x * (v.mu * (1 + charlie::Lambda_fit(x, row.r)) + v.mu_lambda) - 1; };
+  std::vector<double> roots;
+  for (const Panel& p : row.panels) {
+    constexpr int steps = 8;
+    double x0 = p.a, f0 = f(x0);
+    for (int i = 1; i <= steps; ++i) {
+      const double x1 = i == steps ? p.b : p.a + (p.b - p.a) * i / steps, f1 = f(x1);
+      if ((f0 < 0) != (f1 < 0)) {
+        double l = x0, r = x1;
+        while (r - l > 4 * 0x1p-53 * r) {
+          const double m = (l + r) / 2;
+          ((f(m) < 0) == (f0 < 0) ? l : r) = m;
+        }
+        roots.push_back((l + r) / 2);
+      }
+      x0 = x1, f0 = f1;
+    }
+  }
+  return roots;
 }
 
 /// The rules a texel shares with its row: phi rules by grading level and the barycentric
@@ -278,7 +322,7 @@ struct TexelRules {
 };
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
-/// their width of mu are replaced by cone_nodes.
+/// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
 Estimate<1> sheen_texel(const TableSpec& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
   const double s = std::sqrt(sin2_of(v.mu));
   double sum[2] = {0, 0}, lambda_part = 0;
@@ -294,12 +338,15 @@ Estimate<1> sheen_texel(const TableSpec& spec, const Row& row, const TexelRules&
     sum[k] += l.weight * w * p;
     if (k == 0) lambda_part += l.weight * 4 * v.mu * w * w * p * (l.lambda_error + v.lambda_error);
   };
+  const std::vector<double> kinks = spec.visibility == SheenVisibility::gltf_fit ? clamp_kinks(row, v) : std::vector<double>{};
   for (int k = 0; k < 2; ++k) {
     for (int p = 0; p < static_cast<int>(row.panels.size()); ++p) {
       const Panel& panel = row.panels[p];
       const double half = (panel.b - panel.a) / 2;
-      if (row.cone && v.mu > panel.a - half && v.mu < panel.b + half) {
-        for (const LightNode& l : cone_nodes(spec, row, k, p, v.mu, cone_levels, rules.bary[k])) add(k, l);
+      const bool cone = row.cone && v.mu > panel.a - half && v.mu < panel.b + half;
+      const bool kinked = std::any_of(kinks.begin(), kinks.end(), [&](double x) { return x > panel.a && x < panel.b; });
+      if (cone || kinked) {
+        for (const LightNode& l : panel_nodes(spec, row, k, p, v.mu, cone ? cone_levels : 0, kinks, rules.bary[k])) add(k, l);
       } else {
         for (int i = 0; i < row.n[k]; ++i) add(k, row.nodes[k][static_cast<size_t>(p) * row.n[k] + i]);
       }
@@ -315,8 +362,9 @@ Estimate<1> sheen_texel(const TableSpec& spec, const Row& row, const TexelRules&
 /// E at mu = 0 in closed form. smith: 1, as for any Smith G2 (the back-facing projected area of a
 /// horizontal view is the integral of D (v.h) over the valid half-space). ashikhmin: W = 1/4 per
 /// unit n.l, E = integral D (v.h) dh = mu Lambda(0) of the Charlie NDF. gltf_fit: Lambda_fit(0)
-/// is finite, so G2 / (4 mu n.l) is infinite at mu = 0; glTF-Sample-Viewer clamps V to [0, 1],
-/// giving f = D and E = integral D (n.l) dl = 2 (k + 2) / (k + 4), k = 1/r.
+/// is finite, so G2 / (4 mu n.l) is infinite at mu = 0 and the clamp of V to [0, 1] holds at
+/// every l, giving f = D and E = integral D (n.l) dl = 2 (k + 2) / (k + 4), k = 1/r (the limit
+/// of the clamped E as mu -> 0).
 double sheen_at_grazing(SheenVisibility vis, double r) {
   if (vis == SheenVisibility::smith) return 1.0;
   if (vis == SheenVisibility::ashikhmin) return charlie::mu_Lambda_at_grazing(r);
@@ -352,14 +400,17 @@ void describe(Table& t, const TableSpec& spec, const SheenOrder& o) {
                           : spec.visibility == SheenVisibility::smith
                               ? "f = D G2 / (4 n.v n.l), G2 = 1 / (1 + Lambda(v) + Lambda(l)), Lambda the exact Smith "
                                 "Lambda of the Charlie NDF (numeric projected-area integral, Heitz 2014)"
-                              : "f = D G2 / (4 n.v n.l), G2 = 1 / (1 + Lambda(v) + Lambda(l)), Lambda glTF's fit "
-                                "(Estevez & Kulla 2017; KHR_materials_sheen); at n.v = 0 V clamped to 1 as "
-                                "glTF-Sample-Viewer does";
+                              : "f = D V, V = min(G2 / (4 n.v n.l), 1) at every (v, l), G2 = 1 / (1 + Lambda(v) + "
+                                "Lambda(l)), Lambda glTF's fit (Estevez & Kulla 2017; KHR_materials_sheen), as "
+                                "glTF-Sample-Viewer's V_Sheen (source/Renderer/shaders/brdf.glsl): \"return clamp(1.0 / "
+                                "((1.0 + lambdaSheen(NdotV, alphaG) + lambdaSheen(NdotL, alphaG)) * (4.0 * NdotV * "
+                                "NdotL)), 0.0, 1.0);\"";
   t.method = "quadrature";
   t.attributes.push_back(
       {"method", "E_sheen = integral f (n.l) dl with " + vis + "; D = Charlie (Estevez & Kulla 2017), " +
                      "width r = the roughness parameter; Gauss-Legendre in n.l on panels graded towards 0 "
-                     "and 1 (split at 1/2) and, where D = sin^(1/r) has its cone at h = n, towards n.l = n.v, times "
+                     "and 1 (split at 1/2) and, where D = sin^(1/r) has its cone at h = n, towards n.l = n.v" +
+                     (spec.visibility == SheenVisibility::gltf_fit ? ", split where the clamped V reaches 1," : ",") + " times "
                      "Gauss-Legendre in phi_l on [0, pi] graded towards pi as deep as each node needs; "
                      "value at " + std::to_string(o.n_mu_high) + " x " + std::to_string(o.n_phi_high) +
                      " nodes per panel, error estimate = |value - the same panels at " + std::to_string(o.n_mu_low) +
@@ -391,6 +442,7 @@ Table bake_sheen(const TableSpec& spec, const ProgressFn& progress) {
         const double r = t.axes[1].parameter_at(j);
         const Row row = r > 0 ? make_row(spec, r, finest0, o) : Row{};
         for (int i = 0; i < t.width(); ++i) {
+          throw_if_stopped();  // per texel: a row of a fine sheen table takes seconds
           const double mu = t.axes[0].parameter_at(i);
           if (mu == 0) {
             // r = 0 as the limit r -> 0 along mu = 0; Ashikhmin's E(0, r) grows like sqrt(1 / (2 pi r)).

@@ -47,7 +47,17 @@ std::string name(SheenVisibility v) {
 std::string name(FresnelModel f) { return f == FresnelModel::dielectric ? "dielectric" : "schlick"; }
 
 std::string name(TransmissionMasking m) {
-  return m == TransmissionMasking::height_correlated ? "height-correlated" : "uncorrelated";
+  switch (m) {
+    case TransmissionMasking::height_correlated: return "height-correlated";
+    case TransmissionMasking::separable: return "separable";
+    case TransmissionMasking::pbrt_cycles: return "pbrt-cycles";
+  }
+  return "?";
+}
+
+std::vector<std::string> transmission_masking_names() {
+  return {name(TransmissionMasking::height_correlated), name(TransmissionMasking::separable),
+          name(TransmissionMasking::pbrt_cycles)};
 }
 
 std::string name(GlassSide s) { return s == GlassSide::enter ? "enter" : "leave"; }

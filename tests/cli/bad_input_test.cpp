@@ -2,6 +2,7 @@
 // Bad input, end to end: every case exits 2 with one line of the right class naming the problem,
 // and the output directory (holding an earlier good bake) is left exactly as it was.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <map>
 #include <regex>
@@ -18,6 +19,7 @@ enum class Class {
   usage,   ///< a command-line problem: "brdfbake[ VERB]: ..." naming the option
   read,    ///< "brdfbake VERB: FILE: ..." for a file that is not a readable table
   output,  ///< "brdfbake bake: cannot ..." for an output that cannot be written
+  input,   ///< "brdfbake VERB: FILE: cannot read ..." for an input that is not a file to read
 };
 
 bool has_class(const std::string& line, Class c) {
@@ -25,7 +27,8 @@ bool has_class(const std::string& line, Class c) {
       {Class::recipe, std::regex("^brdfbake bake: [^ ]+\\.toml(:[0-9]+)?: .+\n$")},
       {Class::usage, std::regex("^brdfbake( [a-z]+)?: .*(-[-a-z]+|recipe|preset|argument).*\n$")},
       {Class::read, std::regex("^brdfbake (diff|inspect|preview): [^ ]+: .+\n$")},
-      {Class::output, std::regex("^brdfbake bake: cannot .+\n$")}};
+      {Class::output, std::regex("^brdfbake bake: cannot .+\n$")},
+      {Class::input, std::regex("^brdfbake [a-z]+: [^ ]+: cannot read .+\n$")}};
   return std::regex_match(line, shape.at(c));
 }
 
@@ -38,6 +41,13 @@ struct Case {
 };
 
 const std::string table = "[[table]]\nname = \"t\"\n";
+
+/// `unit` repeated `count` times.
+std::string nested(const std::string& unit, int count) {
+  std::string s;
+  for (int i = 0; i < count; ++i) s += unit;
+  return s;
+}
 
 std::vector<Case> cases() {
   const std::string dfg = table + "kind = \"dfg\"\n";
@@ -111,7 +121,7 @@ std::vector<Case> cases() {
        "is 'RGB16F', expected"},
       // The command line.
       {"unknown option", "", "bake --bogus", Class::usage, "--bogus"},
-      {"negative thread count", dfg + "size = [8, 8]\n", bake + " -j -3", Class::usage, "-j must be >= 1"},
+      {"negative thread count", dfg + "size = [8, 8]\n", bake + " -j -3", Class::usage, "-j -3: the thread count must be 0 (all cores) or more"},
       {"missing recipe", "", "bake {dir}/none.toml -q -o {out}", Class::recipe, "cannot read the recipe file"},
       {"unknown --only", dfg + "size = [8, 8]\n", bake + " --only nope", Class::usage, "--only nope"},
       {"unknown preset", "", "bake --preset nope -q -o {out}", Class::usage, "preset"},
@@ -123,7 +133,7 @@ std::vector<Case> cases() {
        "cannot write into the directory {dir}/none: No such file or directory"},
       {"unwritable output directory", dfg + "size = [8, 8]\n", "bake {recipe} -q -o /proc/brdfbake", Class::output, "cannot"},
       // Files given to inspect, preview and diff.
-      {"inspect a missing file", "", "inspect {dir}/missing.exr", Class::read, "cannot open the file"},
+      {"inspect a missing file", "", "inspect {dir}/missing.exr", Class::read, "missing.exr: cannot read the table file"},
       {"inspect a directory", "", "inspect {out}", Class::read, ""},
       {"inspect a text file", "", "inspect {dir}/text.exr", Class::read, "not an EXR or KTX2 file"},
       {"diff a truncated EXR", "", "diff {out}/dfg.exr {dir}/cut.exr", Class::read, "not a readable EXR file"},
@@ -131,6 +141,30 @@ std::vector<Case> cases() {
       {"diff a file against a directory", "", "diff {out}/dfg.exr {out}", Class::read, "not a directory"},
       {"preview a truncated KTX2", "", "preview {dir}/cut.ktx2 -o {dir}/p.preview.png", Class::read, "cut.ktx2"},
       {"negative ulps", "", "diff {out}/dfg.exr {out}/dfg.exr --ulps -1", Class::usage, "--ulps"},
+      // Issue 11: inputs that crashed or hung brdfbake (see robustness_test.cpp for the limits).
+      {"32 000-deep dotted key", nested("a.", 31998) + "a = 1\n", bake, Class::recipe,
+       "bad.toml:1: keys, tables and arrays nest more than 32 levels deep"},
+      {"32 000-deep table header", "[" + nested("a.", 31998) + "a]\n", bake, Class::recipe, "nest more than 32 levels deep"},
+      {"40 000-deep table header, 80 kB", "[" + nested("a.", 40000) + "a]\n", bake, Class::recipe,
+       "bad.toml: cannot read the recipe file: 80004 bytes, more than the 65536 it may hold"},
+      {"arrays nested 40 deep", "x = " + nested("[", 40) + nested("]", 40) + "\n", bake, Class::recipe, "nest more than 32"},
+      {"unreachable tolerance", dfg + "size = [8, 8]\ntolerance = 1e-300\n", bake, Class::recipe,
+       "key 'tolerance' in table 't' is 1e-300, below 1.5e-13"},
+      {"unreachable tolerance for glass", table + "kind = \"glass\"\nsize = [4, 4, 4]\ntolerance = 1e-12\n", bake, Class::recipe,
+       "is 1e-12, below 1.5e-11, which the finest quadrature level (fine) reaches for kind glass"},
+      {"recipe from /dev/zero", "", "bake /dev/zero -q -o {out}", Class::input,
+       "/dev/zero: cannot read the recipe file: more than the 65536 bytes it may hold"},
+      {"recipe is a directory", "", "bake {dir} -q -o {out}", Class::input, "cannot read the recipe file: it is a directory"},
+      {"recipe is a FIFO without a writer", "", "bake {dir}/fifo.toml -q -o {out}", Class::recipe, "fifo.toml"},
+      {"inspect /dev/zero", "", "inspect /dev/zero", Class::read, "/dev/zero: not an EXR or KTX2 file"},
+      {"inspect text on stdin", "", "inspect /dev/stdin < {dir}/text.exr", Class::read, "/dev/stdin: not an EXR or KTX2 file"},
+      {"inspect a truncated KTX2 on stdin", "", "inspect /dev/stdin < {dir}/cut.ktx2", Class::read, "/dev/stdin: level 0 runs past"},
+      {"inspect a FIFO without a writer", "", "inspect {dir}/fifo.exr", Class::read, "fifo.exr: not an EXR or KTX2 file"},
+      {"diff against a FIFO without a writer", "", "diff {out}/dfg.exr {dir}/fifo.exr", Class::read, "fifo.exr: not an EXR"},
+      {"OCIO config is a FIFO", "", "preview {out}/dfg.exr -o {dir}/p.preview.png --ocio {dir}/fifo.ocio", Class::input,
+       "fifo.ocio: cannot read the colour config (from --ocio): not a regular file (a pipe)"},
+      {"OCIO config is a directory", "", "preview {out}/dfg.exr -o {dir}/p.preview.png --ocio {dir}", Class::input,
+       "cannot read the colour config (from --ocio): not a regular file (a directory)"},
   };
   return c;
 }
@@ -160,6 +194,7 @@ TEST(BadInput, EachExitsTwoWithOneLineOfItsClassAndLeavesTheOutputAlone) {
   std::ofstream(dir / "cut.exr", std::ios::binary) << exr.substr(0, exr.size() / 2);
   std::ofstream(dir / "cut.ktx2", std::ios::binary) << ktx2.substr(0, ktx2.size() - 7);
   std::ofstream(dir / "text.exr") << "just text\n";
+  for (const char* fifo : {"fifo.toml", "fifo.exr", "fifo.ocio"}) ASSERT_EQ(mkfifo((dir / fifo).c_str(), 0600), 0);
   const auto before = snapshot(out);
   const std::map<std::string, std::string> vars{
       {"{recipe}", (dir / "bad.toml").string()}, {"{out}", out.string()}, {"{dir}", dir.string()}};

@@ -148,7 +148,9 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   for (const auto& c : cases) {
     const Result r = run(c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    if (!c.message.empty()) EXPECT_EQ(r.out, c.message);
+    if (!c.message.empty()) {
+      EXPECT_EQ(r.out, c.message);
+    }
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "no output written";
@@ -161,7 +163,7 @@ TEST(Cli, PresetBakesAnEnginePresetWithoutCopyingIt) {
   EXPECT_TRUE(fs::exists(dir / "PreIntegratedGF.exr"));
   EXPECT_TRUE(fs::exists(dir / "PreIntegratedGF.ktx2"));
   const auto manifest = nlohmann::json::parse(read_file(dir / "manifest.json"));
-  EXPECT_NE(manifest["recipe"]["path"].get<std::string>().find("configs/presets/ue4.toml"), std::string::npos);
+  EXPECT_EQ(manifest["recipe"].value("preset", ""), "ue4");  // by name, not where this checkout keeps it
   const Result info = run("inspect " + (dir / "PreIntegratedGF.exr").string());
   EXPECT_EQ(info.code, 0) << info.out;
   EXPECT_NE(info.out.find("schlick-k"), std::string::npos) << info.out;

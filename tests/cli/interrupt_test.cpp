@@ -2,22 +2,21 @@
 // A long bake stopped by SIGTERM, SIGINT or SIGKILL: every table file is the previous complete
 // version or absent, never partial; SIGTERM/SIGINT stop within a second with 143/130 and leave no
 // temporary; after SIGKILL a hidden, recognisable temporary may remain, and the next bake removes it.
+// A signal during the commit still exits 130/143, with every file the new one; each file is synced
+// before its rename and the directory after the renames.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <map>
+#include <regex>
+#include <set>
 
 #include "cli_support.h"
 
 using namespace brdfbake::cli_test;
 
 namespace {
-
-/// The process id of a process that has ended.
-std::string ended_pid() {
-  const std::string printed = shell("sh -c 'echo $$'").out;
-  return printed.substr(0, printed.find('\n'));
-}
 
 /// The tables' size: under AddressSanitizer (scripts/sanitize) a bake is ~5x slower and one of
 /// 1/7 the texels is still long enough for every signal to land mid-bake.
@@ -109,28 +108,100 @@ TEST_F(Interrupt, SigkillLeavesOnlyAHiddenTemporaryThatTheNextBakeRemoves) {
     if (!t.empty()) temporaries = t;
     if (!temporaries.empty()) break;
   }
-  // Plant one if no kill landed inside a write, as a killed writer leaves it (named with the
-  // process id of a process that has ended).
-  if (temporaries.empty()) std::ofstream(out / (".t0.brdfbake-tmp." + ended_pid() + ".exr")) << "partial";
+  // Plant one if no kill landed inside a write, as a killed writer leaves it.
+  if (temporaries.empty()) std::ofstream(out / ".t0.brdfbake-tmp.0123456789abcdef.exr") << "partial";
   ASSERT_EQ(run("bake " + recipe() + " -q -o " + out.string() + " --only t0").code, 0);
   EXPECT_TRUE(check_files(out, true).empty()) << "the next bake removed the temporaries";
 }
 
-TEST(TemporarySweep, SparesTheTemporariesOfABakeStillRunning) {
-  const fs::path dir = fresh_dir("sweep_" + std::to_string(getpid())), out = dir / "out";
-  fs::create_directories(out);
-  const std::string recipe = (dir / "small.toml").string();
-  std::ofstream(recipe) << "[[table]]\nname = \"t0\"\nkind = \"dfg\"\nsize = [8, 8]\n";
-  // This test's own process plays the live bake writing into the same directory.
-  const std::string live = ".t1.brdfbake-tmp." + std::to_string(getpid()) + ".exr";
-  const std::string dead = ".t2.brdfbake-tmp." + ended_pid() + ".exr", unnumbered = ".t3.brdfbake-tmp.exr";
-  std::ofstream(out / live) << "being written";
-  std::ofstream(out / dead) << "left by a killed bake";
-  std::ofstream(out / unnumbered) << "left by a killed bake of brdfbake 0.1.0 before temporaries carried process ids";
-  ASSERT_EQ(run("bake " + recipe + " -q -o " + out.string()).code, 0);
-  EXPECT_TRUE(fs::exists(out / live)) << "a live bake's temporary was removed";
-  EXPECT_FALSE(fs::exists(out / dead)) << "a dead bake's temporary remains";
-  EXPECT_FALSE(fs::exists(out / unnumbered)) << "an unnumbered temporary remains";
+/// Runs brdfbake `args` with tests/cli/syscall_shim.cpp preloaded and the variables `env` (NAME=VALUE ...).
+Result run_with_shim(const std::string& env, const std::string& args) {
+  // AddressSanitizer (scripts/sanitize) wants its runtime first in the library list; the shim is first.
+  return shell(std::string("env LD_PRELOAD=") + BRDFBAKE_SYSCALL_SHIM +
+               " ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0\" " + env + " " + BRDFBAKE_BINARY + " " + args);
+}
+
+/// A recipe of one 2-D table `size` a side in every format that holds it.
+std::string every_format(int size) {
+  return "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [" + std::to_string(size) + ", " + std::to_string(size) +
+         "]\nformats = [\"exr\", \"ktx2\", \"header\", \"inc\", \"png16\", \"png\"]\n";
+}
+
+TEST(Commit, ASignalDuringTheCommitStopsWith130Or143AndEveryFileIsTheNewOne) {
+  const fs::path dir = fresh_dir("commit_signal_" + std::to_string(getpid())), reference = dir / "reference";
+  fs::create_directories(dir);
+  const std::string old_recipe = (dir / "old.toml").string(), recipe = (dir / "new.toml").string();
+  std::ofstream(old_recipe) << every_format(8);
+  std::ofstream(recipe) << every_format(16);
+  ASSERT_EQ(run("bake " + recipe + " -q -o " + reference.string()).code, 0);
+  for (const auto& [signal, code] : std::map<int, int>{{SIGTERM, 143}, {SIGINT, 130}}) {
+    SCOPED_TRACE(signal);
+    const fs::path out = dir / ("out_" + std::to_string(signal));
+    ASSERT_EQ(run("bake " + old_recipe + " -q -o " + out.string()).code, 0);
+    // The shim raises the signal at the commit's first rename: every time, inside the commit.
+    const Result result = run_with_shim("BRDFBAKE_SHIM_SIGNAL=" + std::to_string(signal), "bake " + recipe + " -q -o " + out.string());
+    EXPECT_EQ(result.code, code) << result.out;
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      EXPECT_EQ(name.find("brdfbake-tmp"), std::string::npos) << "a temporary remains: " << name;
+      EXPECT_TRUE(read_file(e.path()) == read_file(reference / name)) << name << " is not the new version";
+      ++files;
+    }
+    EXPECT_EQ(files, 7u) << "six table files and the manifest";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Commit, ARenameThatFailsHalfWayPutsEveryEarlierFileBack) {
+  const fs::path dir = fresh_dir("commit_fail_" + std::to_string(getpid())), out = dir / "out";
+  fs::create_directories(dir);
+  const std::string old_recipe = (dir / "old.toml").string(), recipe = (dir / "new.toml").string();
+  std::ofstream(old_recipe) << every_format(8);
+  // A second table: its files are new ones (absent before), which the undo must remove.
+  std::ofstream(recipe) << every_format(16) << "[[table]]\nname = \"u\"\nkind = \"energy\"\nsize = [8, 8]\n";
+  ASSERT_EQ(run("bake " + old_recipe + " -q -o " + out.string()).code, 0);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::directory_iterator(out)) before[e.path().filename().string()] = read_file(e.path());
+  for (int failing : {1, 4, 8}) {  // the first, one in the middle, the last (the manifest)
+    SCOPED_TRACE(failing);
+    const Result result = run_with_shim("BRDFBAKE_SHIM_FAIL_RENAME=" + std::to_string(failing), "bake " + recipe + " -q -o " + out.string());
+    EXPECT_EQ(result.code, 2) << result.out;
+    EXPECT_NE(result.out.find("Input/output error"), std::string::npos) << result.out;
+    std::map<std::string, std::string> after;
+    for (const auto& e : fs::directory_iterator(out)) after[e.path().filename().string()] = read_file(e.path());
+    EXPECT_TRUE(after == before) << "the directory is not wholly the old one";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Commit, EveryFileReachesTheDiskBeforeItsNameAndTheDirectoryAfterTheRenames) {
+  const fs::path dir = fresh_dir("commit_sync_" + std::to_string(getpid()));
+  fs::create_directories(dir / "out");
+  const fs::path out = fs::canonical(dir / "out"), log = dir / "syscalls.log";  // the shim logs resolved paths
+  const std::string recipe = (dir / "r.toml").string();
+  std::ofstream(recipe) << every_format(8);
+  const Result result = run_with_shim("BRDFBAKE_SHIM_LOG=" + log.string(), "bake " + recipe + " -q -o " + out.string());
+  ASSERT_EQ(result.code, 0) << result.out;
+  std::istringstream lines(read_file(log));
+  std::set<std::string> synced;
+  size_t renames = 0;
+  bool directory_synced_after = false;
+  const std::regex temporary(R"(\.(t|t\.preview|manifest)\.brdfbake-tmp\.[0-9a-f]{16}(\.[a-z0-9]+)?)");
+  for (std::string verb, from, to; lines >> verb >> from;) {
+    if (verb == "fsync") {
+      synced.insert(from);
+      directory_synced_after = directory_synced_after || (renames > 0 && from == out.string());
+      continue;
+    }
+    lines >> to;
+    ++renames;
+    directory_synced_after = false;
+    EXPECT_TRUE(std::regex_match(fs::path(from).filename().string(), temporary)) << from << ": not an unpredictable name";
+    EXPECT_TRUE(synced.count(from)) << from << " was renamed to " << to << " before it was synced";
+  }
+  EXPECT_EQ(renames, 7u) << "six table files and the manifest";
+  EXPECT_TRUE(directory_synced_after) << "the directory was not synced after the last rename";
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 // libFuzzer target: any bytes as a recipe give a Recipe or one RecipeError line, never a crash.
+// scripts/sanitize runs it with -max_len=65536, the most a recipe may hold (recipe.cpp's
+// max_recipe_bytes): every input the loader takes, up to the nesting limit and past it (the seeds
+// regression-deep-*.toml, 32 000 levels in 64 kB, crashed toml++ before the limit).
 #include <cstdint>
 #include <cstdlib>
 #include <string>

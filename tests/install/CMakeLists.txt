@@ -4,3 +4,7 @@ add_test(NAME install.consumer
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+# The installed binary runs on its installed default recipe, presets and chart script.
+add_test(NAME install.cli
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(install.cli PROPERTIES TIMEOUT 600)

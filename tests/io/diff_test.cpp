@@ -16,6 +16,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "brdfbake/io/c_header.h"
+#include "brdfbake/io/check.h"
+#include "brdfbake/io/data_png.h"
 #include "brdfbake/io/exr.h"
 #include "brdfbake/io/ktx2.h"
 #include "brdfbake/io/reader.h"
@@ -257,6 +260,186 @@ TEST_F(Diff, ThreeDimensionalTablesRoundTripThroughExrAndKtx2) {
   DiffTolerance exact;
   exact.ulps = 0;
   EXPECT_TRUE(diff_paths(path("g.exr"), path("g.ktx2"), exact).equal());
+}
+
+// Regression (issue 11): the search was seeded with 1e300 + e, which rounds to 1e300, so the first
+// texel beyond tolerance always won.
+TEST_F(Diff, WorstTexelIsTheLargestExcessOverTheTolerance) {
+  const Table golden = dfg();
+  Table changed = golden;
+  changed.at(1, 0, 0) += 2e-3;   // beyond 1e-3 by 1e-3, first in the file
+  changed.at(9, 5, 0) += 5e-2;   // beyond it by 4.9e-2: the worst
+  changed.at(12, 6, 0) += 1e-2;  // in between
+  DiffTolerance abs;
+  abs.abs = 1e-3;
+  const TableDiff d = diff_tables(golden, changed, abs);
+  const ChannelDiff& a = d.channels[0];
+  EXPECT_EQ(a.exceeding, 3u);
+  EXPECT_EQ(a.worst, size_t(5 * 16 + 9));
+  EXPECT_EQ(a.golden_value, golden.at(9, 5, 0));
+  EXPECT_EQ(a.new_value, changed.at(9, 5, 0));
+  EXPECT_NE(diff_text(d).find("(texel 9, 5): golden"), std::string::npos) << diff_text(d);
+  EXPECT_EQ(diff_json(d)["channels"][0]["worst"]["x"], 9);
+  EXPECT_EQ(diff_json(d)["channels"][0]["worst"]["y"], 5);
+  // Under a relative tolerance the excess is measured against each value's own allowance.
+  Table rel_changed = golden;
+  rel_changed.at(2, 1, 1) += 0.2 * golden.at(2, 1, 1);  // 20 % off
+  rel_changed.at(3, 1, 1) += 0.9 * golden.at(3, 1, 1);  // 90 % off: the worst
+  DiffTolerance rel;
+  rel.rel = 0.1;
+  EXPECT_EQ(diff_tables(golden, rel_changed, rel).channels[1].worst, size_t(16 + 3));
+}
+
+// Regression (issue 11): the default tolerance was the larger of the two files' estimates, so a
+// candidate claiming brdfbake:error_estimate = 1e30 passed with any values.
+TEST_F(Diff, DefaultToleranceComesFromTheGoldenOnly) {
+  const Table golden = dfg();
+  Table liar = golden;
+  std::fill(liar.values.begin(), liar.values.end(), 0.5);
+  std::fill(liar.error.begin(), liar.error.end(), 1e30);
+  write_exr(golden, path("golden.exr"));
+  write_exr(liar, path("liar.exr"));
+  const PathDiff d = diff_paths(path("golden.exr"), path("liar.exr"), {});
+  ASSERT_EQ(d.tables.size(), 1u);
+  EXPECT_FALSE(d.equal());
+  for (int c = 0; c < 2; ++c) {
+    // The golden's estimate (as its attribute states it, to 3 digits), never the candidate's 1e30.
+    EXPECT_EQ(d.tables[0].channels[c].abs_tolerance, std::stod(format_number(golden.max_error(c), 3))) << c;
+    EXPECT_TRUE(d.tables[0].channels[c].rounding);
+  }
+  EXPECT_NE(diff_text(d).find("DIFFERENT (tolerance from the golden file " + path("golden.exr") + ")"), std::string::npos) << diff_text(d);
+  EXPECT_EQ(diff_json(d)["tables"][0]["tolerance"], "from the golden file " + path("golden.exr"));
+  // The golden is the reference: its own estimate is trusted, in that direction only.
+  EXPECT_TRUE(diff_paths(path("liar.exr"), path("golden.exr"), {}).equal());
+  DiffTolerance given;
+  given.abs = 1;
+  EXPECT_NE(diff_text(diff_paths(path("golden.exr"), path("liar.exr"), given)).find("tolerance given on the command line"), std::string::npos);
+}
+
+// Regression (issue 11): a noisy 16-sample Monte Carlo table passed against the quadrature golden,
+// on the strength of its own (large) estimate.
+TEST_F(Diff, NoisyMonteCarloTableFailsAgainstTheQuadratureGolden) {
+  TableSpec s;
+  s.name = "dfg";
+  s.size = {16, 8};
+  s.method = Method::mc;
+  s.mc.samples = 16;
+  s.mc.replicas = 4;
+  const Table mc = bake(s);
+  write_exr(dfg(), path("golden.exr"));
+  write_exr(mc, path("mc.exr"));
+  const PathDiff d = diff_paths(path("golden.exr"), path("mc.exr"), {});
+  EXPECT_FALSE(d.equal()) << diff_text(d);
+  EXPECT_GT(d.tables[0].channels[0].exceeding, 16u) << "noise beyond ~1e-7 nearly everywhere";
+  EXPECT_LT(d.tables[0].channels[0].abs_tolerance, 1e-6);
+}
+
+// A table with 16-bit half pixels compared with float pixels: one half unit of rounding allowed,
+// by the pixels the files really hold.
+TEST_F(Diff, StorageRoundingIsThatOfTheCoarserRealPixelType) {
+  const Table golden = dfg(16, 8, Precision::half);
+  write_exr(golden, path("half.exr"));
+  Table float_copy = dfg(16, 8, Precision::float32);
+  write_exr(float_copy, path("float.exr"));
+  const PathDiff d = diff_paths(path("half.exr"), path("float.exr"), {});
+  EXPECT_TRUE(d.equal()) << diff_text(d);
+  EXPECT_EQ(d.tables[0].ulp_type, PixelType::half);
+  EXPECT_NE(diff_text(d).find("(half)"), std::string::npos);
+  EXPECT_EQ(storage_unit(PixelType::half, 0.75), std::ldexp(1.0, -11));
+  EXPECT_EQ(storage_unit(PixelType::float32, 0.75), std::ldexp(1.0, -24));
+  EXPECT_EQ(storage_unit(PixelType::unorm16, 0.75), 1.0 / 65535);
+  EXPECT_EQ(ulp_distance(0.5, 0.5 + 3.0 / 65535, PixelType::unorm16), 3);
+  // Rounding is allowed at each golden value's own magnitude, not at the channel's largest.
+  EXPECT_EQ(rounding_allowance(PixelType::float32, PixelType::float32, 0.75), std::ldexp(1.0, -23));
+  EXPECT_EQ(rounding_allowance(PixelType::half, PixelType::float32, -0.75), std::ldexp(1.0, -10));
+  EXPECT_EQ(rounding_allowance(PixelType::half, PixelType::half, 5e-5), std::ldexp(1.0, -23)) << "subnormal half spacing 2^-24";
+  // A small golden value moved by 30 % fails although 30 % of it is far below a unit at the channel's maximum.
+  Table small = golden, moved = golden;
+  small.at(4, 4, 1) = stored_value(5e-5, Precision::half);
+  moved.at(4, 4, 1) = stored_value(3.5e-5, Precision::half);
+  const TableDiff m = diff_tables(small, moved, {});
+  EXPECT_EQ(m.channels[1].exceeding, 1u) << diff_text(m);
+  EXPECT_EQ(m.channels[1].worst, size_t(4 * 16 + 4));
+}
+
+// Regression (issue 11): two directories without a table between them compared nothing and passed.
+TEST_F(Diff, DirectoriesWithNothingToCompareAreAnError) {
+  fs::create_directories(dir_ / "g"), fs::create_directories(dir_ / "n");
+  std::ofstream(path("g/notes.txt")) << "not a table\n";
+  try {
+    diff_paths(path("g"), path("n"), {});
+    ADD_FAILURE() << "accepted";
+  } catch (const ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to compare"), std::string::npos) << e.what();
+  }
+}
+
+// Regression (issue 11): a third-party LUT (no brdfbake attributes) could not be compared at all.
+TEST_F(Diff, IgnoreMetadataComparesAForeignLutByPosition) {
+  const Table golden = as_stored(dfg());
+  Table foreign = make_table("lut", "", {Axis{"x", "x", Mapping::linear, Grid::texel_center, 16},
+                                         Axis{"y", "y", Mapping::linear, Grid::texel_center, 8}},
+                             {{"R", ""}, {"G", ""}});
+  foreign.values = golden.values;
+  DiffTolerance by_position;
+  by_position.ignore_metadata = true;
+  EXPECT_FALSE(diff_tables(golden, foreign, {}).mismatches.empty()) << "names and axes differ";
+  const TableDiff d = diff_tables(golden, foreign, by_position);
+  EXPECT_TRUE(d.equal()) << diff_text(d);
+  foreign.values[5] += 0.25;
+  EXPECT_EQ(diff_tables(golden, foreign, by_position).channels[1].worst, 2u);
+  const TableDiff narrower = diff_tables(golden, dfg(8, 8), by_position);
+  ASSERT_EQ(narrower.mismatches.size(), 1u);
+  EXPECT_EQ(narrower.mismatches[0], "axis x size: golden 16, new 8");
+}
+
+// The structure check names model differences both files state.
+TEST_F(Diff, ModelDifferencesAreNamed) {
+  TableSpec s;
+  s.name = "dfg";
+  s.size = {16, 8};
+  s.method = Method::quadrature;
+  s.masking = Masking::separable;
+  const TableDiff d = diff_tables(dfg(), bake(s), {});
+  ASSERT_EQ(d.mismatches.size(), 1u) << diff_text(d);
+  EXPECT_EQ(d.mismatches[0], "masking: golden height-correlated, new separable");
+  s.masking = Masking::height_correlated;
+  s.layout = DfgLayout::filament;
+  const TableDiff layout = diff_tables(dfg(), bake(s), {});
+  EXPECT_NE(std::find(layout.mismatches.begin(), layout.mismatches.end(), "layout: golden scale-bias, new filament"), layout.mismatches.end())
+      << diff_text(layout);
+}
+
+// bake --check reads back what the other writers wrote: the values must be the stored ones exactly.
+TEST_F(Diff, DataPngsHeadersAndIncFilesReadBackToTheirStoredValues) {
+  const Table t = dfg(16, 8, Precision::half);
+  bool half_bits = false;
+  const Table header = parse_c_header(c_header(t), "dfg.h", half_bits);
+  EXPECT_TRUE(half_bits);
+  ASSERT_EQ(header.values.size(), t.values.size());
+  EXPECT_EQ(header.channels[1].name, "B");
+  EXPECT_EQ(header.axes[1].mapping_text(), t.axes[1].mapping_text());
+  EXPECT_NEAR(header.max_error(0), t.max_error(0), 1e-2 * t.max_error(0)) << "the comment block's estimate";
+  const std::vector<double> inc = parse_c_include(c_include(t), "dfg.inc", half_bits);
+  EXPECT_TRUE(half_bits);
+  const Table png = decode_data_png(data_png(t), "dfg.png");
+  ASSERT_EQ(png.channel_count(), 2);
+  ASSERT_EQ(png.values.size(), t.values.size());
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    EXPECT_EQ(header.values[i], stored_value(t.values[i], Precision::half)) << i;
+    EXPECT_EQ(inc[i], header.values[i]) << i;
+    EXPECT_EQ(png.values[i], std::round(std::clamp(t.values[i], 0.0, 1.0) * 65535) / 65535) << i;
+  }
+  EXPECT_EQ(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 0x3800\n", "t.inc", half_bits), (std::vector<double>{1.0, 0.5}));
+  EXPECT_THROW(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 12\n", "bad.inc", half_bits), ReadError) << "12 is not half bits";
+  EXPECT_THROW(parse_c_include("// t: 2 float\n0.5f, 0x3c00\n", "bad.inc", half_bits), ReadError) << "0x3c00 is not a float literal";
+  EXPECT_THROW(decode_data_png(c_header(t), "not.png"), ReadError);
+  try {
+    require_comparison(PathDiff{}, "golden");
+    ADD_FAILURE() << "a check of nothing passed";
+  } catch (const ReadError& e) {
+    EXPECT_EQ(std::string(e.what()), "golden: nothing to compare");
+  }
 }
 
 TEST(UlpDistance, CountsRepresentableValues) {

@@ -197,7 +197,7 @@ std::vector<int> ramp_levels(const Png& png) {
 std::string error_of(const Table& t, const fs::path& path, const PreviewOptions& o) {
   try {
     write_preview(t, path.string(), o);
-  } catch (const OutputError& e) {
+  } catch (const std::runtime_error& e) {  // OutputError; InputError for a config that is no regular file
     return e.what();
   }
   return "";
@@ -409,7 +409,11 @@ TEST_F(Preview, ErrorsAreOneLineOutputErrorsAndLeaveNoFile) {
   for (const std::string& m : {display, view, config, unwritable}) {
     EXPECT_FALSE(m.empty());
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    EXPECT_EQ(m.rfind("cannot write ", 0), 0u) << m;
   }
+  EXPECT_EQ(unwritable.rfind("cannot write ", 0), 0u) << unwritable;
+  // About the config, and where it came from, not about the file written (issue 11).
+  EXPECT_NE(config.find("missing.ocio: cannot read the colour config (from --ocio)"), std::string::npos) << config;
+  for (const std::string& m : {display, view}) EXPECT_NE(m.find(": cannot use the colour config ("), std::string::npos) << m;
+  for (const std::string& m : {display, view, config}) EXPECT_EQ(m.find("cannot write"), std::string::npos) << m;
   EXPECT_TRUE(fs::is_empty(dir_));  // atomic: no preview, no temporary
 }

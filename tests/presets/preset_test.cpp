@@ -10,17 +10,23 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <random>
+#include <sstream>
 
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/combine.h"
+#include "brdfbake/tables/glass.h"
+#include "brdfbake/tables/ladder.h"
 
 namespace brdfbake {
 namespace {
@@ -270,6 +276,76 @@ TEST(Presets, CompatShippedMovesTheRowsOneTexelAndSaysSo) {
   EXPECT_DOUBLE_EQ(shipped.coordinate(62), 63.5 / 64);
   EXPECT_DOUBLE_EQ(shipped.coordinate(63), 1.0);  // cmgen saturates the last row
   EXPECT_NE(shipped.sampling_text().find("(i + 1.5) / 64"), std::string::npos) << shipped.sampling_text();
+  // The text says so too: the last row is r = 1, not r = 64.5 / 64.
+  EXPECT_NE(shipped.sampling_text().find("the last sample (i = 63) clamped to x = 1"), std::string::npos) << shipped.sampling_text();
+  EXPECT_EQ(plain.sampling_text().find("clamped"), std::string::npos) << plain.sampling_text();
+}
+
+/// Blender's shipped table_ggx_glass_E (tests/data/cycles_ggx_glass_E.txt): 16^3 values in
+/// Cycles' order [z][y][x], x = rough = sqrt(alpha) fastest, y = mu, z the IOR coordinate.
+std::vector<double> blender_ggx_glass_E() {
+  std::ifstream in(std::string(BRDFBAKE_TEST_DATA) + "/cycles_ggx_glass_E.txt");
+  std::vector<double> v;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream values(line);
+    for (double x; values >> x;) v.push_back(x);
+  }
+  return v;
+}
+
+struct Difference {
+  double max = 0, rms = 0;
+};
+
+/// E = E_R + E_T of the glass source `glass` at every node of the slices `z` (its model and its
+/// axes: x = rough, y = mu, as the preset stores them), by glass_albedo at the production level
+/// (~1e-9, below the preset's 2e-6), against Blender's values at the same nodes.
+Difference against_blender(const TableSpec& glass, const std::vector<int>& z, const std::vector<double>& blender) {
+  const Axis mu = spec_mu_axis(glass), rough = spec_roughness_axis(glass);
+  std::vector<double> d(z.size() * 256);
+  parallel_items(static_cast<int>(d.size()), [&](int i) {
+    const int x = i % 16, y = i / 16 % 16, k = z[i / 256];
+    const double eta = glass_eta(glass, glass.ior.parameter_at(k));
+    const Estimate<2> e = glass_albedo(glass_model(glass), mu.parameter_at(y), rough.parameter_at(x), eta, production_level());
+    d[i] = e.value[0] + e.value[1] - blender[(k * 16 + y) * 16 + x];
+  }, {});
+  Difference r;
+  for (const double v : d) r.max = std::max(r.max, std::abs(v)), r.rms += v * v;
+  r.rms = std::sqrt(r.rms / d.size());
+  return r;
+}
+
+TEST(Presets, CyclesGlassIsBlendersShippedGgxGlassE) {
+  // Cycles' own G2 for refraction, 1 / (1 + Lambda_v + Lambda_t), and its smooth refraction at
+  // |eta - 1| < 1e-4 (slice z = 0, IOR 1 + 2e-8, where Blender stores ~1): the preset's glass
+  // against Blender's Monte Carlo table (2^23 samples a texel, its noise ~1e-5), slices
+  // 0, 1, 2, 5, 10 and 15 of 16. The Beta form misses by ~0.97 (slice 1) and the microfacet
+  // forms at z = 0 by 0.5 (NoV 1e-4, alpha 1). At z = 0 one texel (NoV 1e-4, alpha 0.0044)
+  // differs by ~8.5e-5: microfacets at v.h ~ 1e-4 reflect (F ~ 0.15 at IOR 1 + 2e-8), where
+  // Cycles, computing the IOR in float, has IOR = 1 and F = 0.
+  const Recipe r = preset("cycles");
+  const auto table = std::find_if(r.tables.begin(), r.tables.end(), [](const TableSpec& t) { return t.name == "ggx_glass_E"; });
+  ASSERT_NE(table, r.tables.end());
+  ASSERT_EQ(table->sources.size(), 1u);
+  const TableSpec& glass = table->sources[0];
+  const std::vector<double> blender = blender_ggx_glass_E();
+  ASSERT_EQ(blender.size(), 4096u);
+  const Difference unit = against_blender(glass, {0}, blender), rest = against_blender(glass, {1, 2, 5, 10, 15}, blender);
+  std::cout << "cycles preset against Blender's ggx_glass_E: slice 0 max " << unit.max << ", rms " << unit.rms
+            << "; slices 1, 2, 5, 10, 15 max " << rest.max << ", rms " << rest.rms << "\n";
+  EXPECT_LT(unit.max, 1e-4);
+  EXPECT_LT(unit.rms, 1e-5);
+  EXPECT_LT(rest.max, 3e-5);
+  EXPECT_LT(rest.rms, 1e-5);
+  // The Beta form fails it, and so does the microfacet form at z = 0 without the smooth rule.
+  TableSpec beta = glass, microfacet = glass;
+  beta.transmission = TransmissionMasking::height_correlated;
+  microfacet.smooth_refraction_within = 0;
+  EXPECT_GT(against_blender(beta, {1}, blender).max, 0.5);
+  EXPECT_GT(against_blender(microfacet, {0}, blender).max, 0.4);
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include "bake_support.h"
 #include "brdfbake/integrate/sampling.h"
 #include "brdfbake/physics/dielectric.h"
+#include "brdfbake/io/description.h"
 #include "brdfbake/physics/fresnel.h"
+#include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/ladder.h"
 
 namespace brdfbake {
@@ -86,7 +88,7 @@ TEST(Glass, TransmissionMatchesOraclesForBothMaskingForms) {
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& o : rows) {
     const bool beta = o.masking.find("Beta") != std::string::npos;
-    const auto form = beta ? TransmissionMasking::height_correlated : TransmissionMasking::uncorrelated;
+    const auto form = beta ? TransmissionMasking::height_correlated : TransmissionMasking::pbrt_cycles;
     expect_matches(o, glass_albedo(model(form), o.mu, o.alpha, eta_of(o.quantity), production), 1);
   }
 }
@@ -148,7 +150,8 @@ McResult monte_carlo(const GlassModel& m, double mu, double alpha, double eta, i
         const auto t = dielectric::refract({v.x, v.y, v.z}, {h.x, h.y, h.z}, eta);
         if (t[2] < 0) {
           const double lt = Lambda(m.distribution, -t[2], alpha);
-          const double g2 = m.transmission == TransmissionMasking::uncorrelated ? dielectric::uncorrelated_masking(lambda_v, lt)
+          const double g2 = m.transmission == TransmissionMasking::pbrt_cycles ? dielectric::reflection_form_masking(lambda_v, lt)
+                            : m.transmission == TransmissionMasking::separable ? dielectric::separable_masking(lambda_v, lt)
                                                                                : dielectric::beta_masking(lambda_v, lt);
           x[1] = (1 - f) * g2 * w_pdf;
         }
@@ -171,9 +174,11 @@ TEST(Glass, AgreesWithMonteCarlo) {
   };
   const Point points[] = {
       {model(TransmissionMasking::height_correlated), 0.8, 0.15, 1.5},
-      {model(TransmissionMasking::uncorrelated), 0.2, 0.7, 1.33},
+      {model(TransmissionMasking::pbrt_cycles), 0.2, 0.7, 1.33},
+      {model(TransmissionMasking::separable), 0.4, 0.5, 1.6},
       {model(TransmissionMasking::height_correlated), 0.3, 0.4, 1 / 1.5},  // inside TIR at h = n
-      {model(TransmissionMasking::uncorrelated, Masking::separable), 0.9, 0.25, 1 / 1.33},
+      {model(TransmissionMasking::pbrt_cycles, Masking::separable), 0.9, 0.25, 1 / 1.33},
+      {model(TransmissionMasking::separable, Masking::separable), 0.35, 0.6, 1 / 1.4},
       {model(TransmissionMasking::height_correlated, Masking::height_correlated, Distribution::beckmann), 0.6, 0.3, 1.8},
   };
   for (const Point& p : points) {
@@ -189,17 +194,120 @@ TEST(Glass, AgreesWithMonteCarlo) {
 
 TEST(Glass, IndexMatchedInterfaceOnlyLosesToMasking) {
   // eta = 1: F = 0 and t = -v, so E_R = 0 and E_T = integral G2(v, -v) D (v.h)^+ / mu dh =
-  // (1 + Lambda) G2(Lambda, Lambda) by the projected-area constraint (Heitz 2014 eq. 7).
+  // (1 + Lambda) G2(Lambda, Lambda) by the projected-area constraint (Heitz 2014 eq. 7), for each
+  // microfacet form; with the smooth-interface rule, 1.
   for (const Distribution d : {Distribution::ggx, Distribution::beckmann}) {
     for (const double mu : {0.1, 0.5, 0.95}) {
       for (const double alpha : {0.05, 0.5, 1.0}) {
         const double l = Lambda(d, mu, alpha);
         const Estimate<2> beta = glass_albedo(model(TransmissionMasking::height_correlated, {}, d), mu, alpha, 1.0, production);
-        const Estimate<2> pbrt = glass_albedo(model(TransmissionMasking::uncorrelated, {}, d), mu, alpha, 1.0, production);
+        const Estimate<2> pbrt = glass_albedo(model(TransmissionMasking::pbrt_cycles, {}, d), mu, alpha, 1.0, production);
+        const Estimate<2> separable = glass_albedo(model(TransmissionMasking::separable, {}, d), mu, alpha, 1.0, production);
         EXPECT_LT(beta.value[0], 1e-25);
         EXPECT_NEAR(beta.value[1], (1 + l) * dielectric::beta_masking(l, l), 1e-9);
         EXPECT_NEAR(pbrt.value[1], (1 + l) / (1 + 2 * l), 1e-9);
+        EXPECT_NEAR(separable.value[1], 1 / (1 + l), 1e-9);  // (1 + l) G1 G1
+        // Cycles' rule: within 1e-4 of eta = 1 the refraction is a smooth interface's, and at
+        // eta = 1 (F = 0, t = -v) all of the light passes: the visible normals integrate to 1.
+        GlassModel smooth = model(TransmissionMasking::pbrt_cycles, {}, d);
+        smooth.smooth_refraction_within = 1e-4;
+        const Estimate<2> passes = glass_albedo(smooth, mu, alpha, 1.0, production);
+        EXPECT_LT(passes.value[0], 1e-25);
+        EXPECT_NEAR(passes.value[1], 1.0, 1e-9);
       }
+    }
+  }
+}
+
+/// The value of `key` in the table's self-description ("" if absent).
+std::string describe_value(const Table& t, const std::string& key) {
+  for (const auto& [k, v] : describe(t)) {
+    if (k == key) return v;
+  }
+  return "";
+}
+
+/// The glass spec of a one-table recipe with the given extra keys.
+TableSpec recipe_glass(const std::string& keys) {
+  return parse_recipe("[[table]]\nname = \"g\"\nkind = \"glass\"\nsize = [2, 2, 2]\n" + keys, "glass.toml").tables.at(0);
+}
+
+TEST(GlassRecipe, TransmissionMaskingFormsAreWhatTheirNamesSay) {
+  // Issue 11's point, NoV 0.125, alpha 0.766 (r = 0.875), IOR 1.25: the stored E_T of "uncorrelated" was
+  // 0.7034, the form 1 / (1 + Lambda_v + Lambda_t), while its name said G1 G1 (0.4486). Each
+  // name, from the recipe, against the Monte Carlo estimator above with that name's G2.
+  struct Form {
+    std::string name;
+    TransmissionMasking form;
+    double e_t;
+    std::string formula;
+  };
+  const Form forms[] = {{"height-correlated", TransmissionMasking::height_correlated, 0.2072, "B(1 + Lambda(v), 1 + Lambda(t))"},
+                        {"separable", TransmissionMasking::separable, 0.4486, "G1(v) G1(t)"},
+                        {"pbrt-cycles", TransmissionMasking::pbrt_cycles, 0.7034, "1 / (1 + Lambda(v) + Lambda(t))"}};
+  const double mu = 0.125, alpha = 0.875 * 0.875, ior = 1.25;
+  for (const Form& f : forms) {
+    SCOPED_TRACE(f.name);
+    const TableSpec spec = recipe_glass("transmission_masking = \"" + f.name + "\"\n");
+    ASSERT_EQ(spec.transmission, f.form);
+    EXPECT_EQ(name(spec.transmission), f.name);
+    const Estimate<2> e = glass_albedo(glass_model(spec), mu, alpha, glass_eta(spec, ior), production);
+    EXPECT_NEAR(e.value[1], f.e_t, 5e-5);
+    const McResult mc = monte_carlo(glass_model(spec), mu, alpha, ior, 400000);
+    EXPECT_NEAR(e.value[1], mc.value[1], 4.5 * mc.sigma[1] + e.error[1]);
+    // The file says the form in words, not only by name.
+    TableSpec cheap = spec;
+    cheap.method = Method::quadrature;
+    cheap.quadrature_level = 0;
+    const Table t = bake(cheap);
+    EXPECT_EQ(t.attribute("transmission_masking"), f.name);
+    EXPECT_NE(t.attribute("transmission_masking.form").find(f.formula), std::string::npos) << t.attribute("transmission_masking.form");
+  }
+  // The old name is refused, naming the new ones, rather than kept with its wrong meaning.
+  try {
+    recipe_glass("transmission_masking = \"uncorrelated\"\n");
+    ADD_FAILURE() << "\"uncorrelated\" was accepted";
+  } catch (const RecipeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("glass.toml:5: key 'transmission_masking'"), std::string::npos) << what;
+    for (const char* n : {"\"pbrt-cycles\"", "\"separable\"", "height-correlated"}) EXPECT_NE(what.find(n), std::string::npos) << what;
+  }
+}
+
+TEST(GlassRecipe, SmoothRefractionWithinIsABandAroundEtaOne) {
+  EXPECT_EQ(recipe_glass("smooth_refraction_within = 1e-4\n").smooth_refraction_within, 1e-4);
+  EXPECT_EQ(recipe_glass("").smooth_refraction_within, 0.0);
+  for (const char* bad : {"-1e-4", "1.0", "nan", "\"1e-4\""}) {
+    try {
+      recipe_glass("smooth_refraction_within = " + std::string(bad) + "\n");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const RecipeError& e) {
+      EXPECT_NE(std::string(e.what()).find("glass.toml:5: key 'smooth_refraction_within' in table 'g' must be a number in [0, 1)"),
+                std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(GlassTable, LeavingIorAxisSaysTheRelativeEtaIsItsReciprocal) {
+  // side = "leave" integrates eta = 1 / IOR: the axis must not call the IOR "eta".
+  for (const GlassSide side : {GlassSide::enter, GlassSide::leave}) {
+    TableSpec s = glass_spec(TableKind::glass, {2, 2, 2}, 1.0, 3.0);
+    s.side = side;
+    s.quadrature_level = 0;
+    const Table t = bake(s);
+    const Axis& z = t.axes[2];
+    const std::string text = describe_value(t, "brdfbake:axis.z");
+    if (side == GlassSide::enter) {
+      EXPECT_EQ(z.parameter, "eta");  // eta = IOR
+      EXPECT_EQ(text.find("1 / IOR"), std::string::npos) << text;
+    } else {
+      EXPECT_EQ(z.parameter, "IOR");
+      EXPECT_NE(text.find("relative eta = 1 / IOR"), std::string::npos) << text;
+      EXPECT_NE(text.find("IOR = 1 + (3 - 1) x"), std::string::npos) << text;
+      EXPECT_EQ(text.find("eta = 1 + "), std::string::npos) << text;
+      // and the values are eta = 1 / 3's: total internal reflection above the critical angle
+      const double f = fresnel::dielectric(1.0, 1 / 3.0);
+      EXPECT_NEAR(t.at(1, 0, 1, 0), f, 1e-15);  // mu = 1, alpha = 0, IOR 3
     }
   }
 }

@@ -52,22 +52,54 @@ double D_between(double mu, double mu_l, double phi, double r) {
   return charlie::D(hz / std::sqrt(hx * hx + hy * hy + hz * hz), r);
 }
 
-/// f / D times n.l for the visibility; `lv` = Lambda(v).
-double visibility_weight(SheenVisibility vis, double mu, double mu_l, double r, double lv) {
+/// glTF-Sample-Viewer's V_Sheen (source/Renderer/shaders/brdf.glsl), in double, with alphaG = r:
+/// clamp(1 / ((1 + lambdaSheen(NdotV) + lambdaSheen(NdotL)) (4 NdotV NdotL)), 0, 1).
+double v_sheen_viewer(double mu, double mu_l, double r) {
+  const double v = 1 / ((1 + charlie::Lambda_fit(mu, r) + charlie::Lambda_fit(mu_l, r)) * (4 * mu * mu_l));
+  return std::clamp(v, 0.0, 1.0);
+}
+
+/// f / D times n.l for the visibility; `lv` = Lambda(v). `clamp`: the viewer's V (gltf_fit).
+double visibility_weight(SheenVisibility vis, double mu, double mu_l, double r, double lv, bool clamp = true) {
   if (vis == SheenVisibility::ashikhmin) return mu_l / (4 * (mu_l + mu - mu_l * mu));
+  if (vis == SheenVisibility::gltf_fit && clamp) return v_sheen_viewer(mu, mu_l, r) * mu_l;
   const double ll = vis == SheenVisibility::smith ? lambda_fast(mu_l, r) : charlie::Lambda_fit(mu_l, r);
   return 1 / ((1 + lv + ll) * 4 * mu);
 }
 
-/// E by tanh-sinh in mu_l (breakpoints at 0.5, at mu, refined towards both) and in phi (refined
-/// towards pi, where h passes the normal when mu_l = mu).
-double reference_E(SheenVisibility vis, double mu, double r) {
+/// The n.l in (0, 1) where the viewer's unclamped V crosses 1, the kinks of its clamped integrand
+/// (breakpoints of the reference's rule): scanned at 2^-40, 2^-39, ... 2^-12 (the fit's finite
+/// Lambda(0) puts one near n.l ~ 1e-8) and then in 4096 equal steps, and bisected.
+std::vector<double> viewer_clamp_edges(double mu, double r) {
+  auto excess = [&](double x) { return (1 + charlie::Lambda_fit(mu, r) + charlie::Lambda_fit(x, r)) * 4 * mu * x - 1; };
+  std::vector<double> scan;
+  for (int e = -40; e < -12; ++e) scan.push_back(std::ldexp(1.0, e));
+  for (int i = 1; i <= 4096; ++i) scan.push_back(i / 4096.0);
+  std::vector<double> edges;
+  for (size_t i = 0; i + 1 < scan.size(); ++i) {
+    double a = scan[i], b = scan[i + 1];
+    const bool below = excess(a) < 0;
+    if (below == (excess(b) < 0)) continue;
+    for (int k = 0; k < 200 && b - a > 1e-16 * b; ++k) ((excess((a + b) / 2) < 0) == below ? a : b) = (a + b) / 2;
+    edges.push_back((a + b) / 2);
+  }
+  return edges;
+}
+
+/// E by tanh-sinh in mu_l (breakpoints at 0.5, at mu, refined towards both, and where the viewer's
+/// V reaches 1) and in phi (refined towards pi, where h passes the normal when mu_l = mu).
+double reference_E(SheenVisibility vis, double mu, double r, bool clamp = true) {
   const double lv = vis == SheenVisibility::smith ? lambda_fast(mu, r) : charlie::Lambda_fit(mu, r);
-  const auto mu_breaks = test::breakpoints(0, 1, {0.0, mu, 0.5, 1.0}, 1e-3);
+  std::vector<double> at{0.0, mu, 0.5, 1.0};
+  if (vis == SheenVisibility::gltf_fit && clamp) {
+    for (double x : viewer_clamp_edges(mu, r)) at.push_back(x);
+  }
+  std::sort(at.begin(), at.end());
+  const auto mu_breaks = test::breakpoints(0, 1, at, 1e-3);
   const auto phi_breaks = test::breakpoints(0, pi, {pi}, 1e-4);
   return test::integrate(
       [&](double mu_l) {
-        const double w = visibility_weight(vis, mu, mu_l, r, lv);
+        const double w = visibility_weight(vis, mu, mu_l, r, lv, clamp);
         return 2 * w * test::integrate([&](double phi) { return D_between(mu, mu_l, phi, r); }, phi_breaks, 3);
       },
       mu_breaks, 3);
@@ -135,17 +167,38 @@ TEST(SheenTable, GrazingColumnInClosedFormAndContinuous) {
     for (int j = 1; j < 5; ++j) {
       const double r = t.axes[1].parameter_at(j), k = 1 / r;
       const bool check_limit = j == 1 || j == 4;
-      // smith: 1; ashikhmin: 2 integral D sin^2 dtheta; gltf_fit (V clamped to 1): 2 (k + 2) / (k + 4).
+      // smith: 1; ashikhmin: 2 integral D sin^2 dtheta; gltf_fit (V clamped to 1, every l): 2 (k + 2) / (k + 4).
       const double expected = vis == SheenVisibility::smith ? 1.0
                               : vis == SheenVisibility::gltf_fit
                                   ? 2 * (k + 2) / (k + 4)
                                   : test::tanh_sinh([r](double th) { return 2 * charlie::D(std::cos(th), r) * std::sin(th) * std::sin(th); }, 0, pi / 2, 6);
       EXPECT_NEAR(t.at(0, j, 0), expected, 1e-12) << name(vis) << " " << r;
-      if (check_limit && vis != SheenVisibility::gltf_fit) {  // the fit's E -> inf as mu -> 0
-        EXPECT_NEAR(reference_E(vis, 1e-6, r), expected, 1e-3) << name(vis) << " " << r;
+      if (check_limit) {
+        // Continuous. The fit's Lambda(0) = e^(a + e) ~ 1e7 ... 1e9 is finite, so its V passes 1
+        // at every l only once mu Lambda(v) << 1: at mu ~ 1e-13, not 1e-6.
+        const double grazing = vis == SheenVisibility::gltf_fit ? 1e-13 : 1e-6;
+        EXPECT_NEAR(reference_E(vis, grazing, r), expected, 1e-3) << name(vis) << " " << r;
       }
     }
   }
+}
+
+TEST(SheenTable, GltfFitClampsTheWholeVAsTheViewerDoes) {
+  // glTF-Sample-Viewer's V_Sheen clamps V = G2 / (4 n.v n.l) to [0, 1] at every (v, l), not only
+  // at n.v = 0: at grazing view the unclamped fit's E is larger (by 0.06 to 0.13 here, without
+  // bound as n.v -> 0). The table against the reference integration of the viewer's V.
+  const Table t = bake(sheen_spec(SheenVisibility::gltf_fit, {33, 9}));  // mu = i / 32, r = j / 8
+  for (auto [i, j] : {std::pair{1, 1}, {1, 8}, {2, 4}}) {
+    const double mu = t.axes[0].parameter_at(i), r = t.axes[1].parameter_at(j);
+    const double viewer = reference_E(SheenVisibility::gltf_fit, mu, r), unclamped = reference_E(SheenVisibility::gltf_fit, mu, r, false);
+    EXPECT_NEAR(t.at(i, j, 0), viewer, 2e-8) << "mu " << mu << " r " << r;
+    EXPECT_GT(unclamped - viewer, 0.05) << "mu " << mu << " r " << r;
+  }
+  // The file quotes the viewer's line.
+  EXPECT_NE(t.attribute("method").find("clamp(1.0 / ((1.0 + lambdaSheen(NdotV, alphaG) + lambdaSheen(NdotL, alphaG)) * "
+                                       "(4.0 * NdotV * NdotL)), 0.0, 1.0)"),
+            std::string::npos)
+      << t.attribute("method");
 }
 
 TEST(SheenTable, FiniteAndBoundedEverywhereIncludingTheEdges) {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Stopping a bake early (SIGINT, SIGTERM): a signal handler calls request_stop(); the work loops
-// (parallel_items, the writers) call throw_if_stopped() between items, so the bake unwinds within
-// one work item, every AtomicFile removes its temporary, and nothing partial is left.
+// Stopping early (SIGINT, SIGTERM): a signal handler calls request_stop(); the work loops call
+// throw_if_stopped() often enough that any command stops within a fraction of a second:
+// parallel_items between items, the kinds' loops per texel, Monte Carlo per block of samples
+// (integrate/monte_carlo.h), the readers per 64 KiB (io/input_file.h) and the writers between
+// files. The bake unwinds, every AtomicFile removes its temporary, and nothing partial is left.
 #pragma once
 
 #include <stdexcept>

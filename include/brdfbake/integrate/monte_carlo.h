@@ -5,11 +5,13 @@
 // mean is the value and t_{0.975, R-1} s / sqrt(R) (s their standard deviation) a 95% error bound.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
+#include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/estimate.h"
 #include "brdfbake/integrate/point_sets.h"
 #include "brdfbake/integrate/sampling.h"
@@ -24,6 +26,9 @@ struct McSettings {
   uint64_t seed = 1;           ///< with the texel's index, fixes every point
   bool single_precision = false;  ///< evaluate each sample in float, as GPU bakers do
 };
+
+/// Samples between two checks for a stop request (integrate/cancel.h): well under a millisecond.
+inline constexpr int stop_check_samples = 4096;
 
 /// Two-sided 97.5% quantile of Student's t with r - 1 degrees of freedom (r >= 2).
 double student_t_975(int r);
@@ -45,9 +50,14 @@ Estimate<N> monte_carlo(const McSettings& settings, uint64_t texel, const Estima
                               : derive_seed(settings.seed, texel, static_cast<uint64_t>(r));
     const PointGenerator points(settings.points, per, seed, dims);
     std::array<double, N> sum{};
-    for (int i = 0; i < per; ++i) {
-      const std::array<double, N> f = estimator(points.point(static_cast<uint32_t>(i)));
-      for (int c = 0; c < N; ++c) sum[c] += f[c];
+    // A texel may take 2^24 samples (~1 s): a stop is seen between blocks of them. The blocks
+    // change no sum (the same samples, in the same order).
+    for (int block = 0; block < per; block += stop_check_samples) {
+      throw_if_stopped();
+      for (int i = block; i < std::min(per, block + stop_check_samples); ++i) {
+        const std::array<double, N> f = estimator(points.point(static_cast<uint32_t>(i)));
+        for (int c = 0; c < N; ++c) sum[c] += f[c];
+      }
     }
     for (int c = 0; c < N; ++c) {
       const double m = sum[c] / per;

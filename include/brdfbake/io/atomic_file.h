@@ -2,8 +2,13 @@
 // Files appear whole or not at all: written to a hidden temporary in the target directory, then
 // renamed over the target. Within an OutputBatch the renames wait for the batch's commit, so that a
 // bake's files appear together or (full disk, read-only file, interrupt) none of them does.
+// Temporaries are created exclusively under an unpredictable name and never through a link, and
+// written through their own descriptor: a link planted in the directory cannot redirect a write.
 #pragma once
 
+#include <sys/types.h>
+
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,8 +20,13 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A temporary file beside `target`, named ".STEM.brdfbake-tmp.PID.EXT" (hidden, recognisable, with
-/// the target's extension so that format detection works). Removed unless commit() renamed it.
+/// Whether a directory entry's `name` is one of brdfbake's temporaries,
+/// ".STEM.brdfbake-tmp.XXXXXXXXXXXXXXXX[.EXT]" with 16 lowercase hex digits: exactly that pattern.
+bool is_temporary_name(const std::string& name);
+
+/// A temporary file beside `target`, named ".STEM.brdfbake-tmp.XXXXXXXXXXXXXXXX.EXT" (hidden,
+/// recognisable, 64 random bits, with the target's extension). Created at construction with
+/// O_CREAT | O_EXCL | O_NOFOLLOW (mode 0644 less the umask); removed unless commit() renamed it.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string target);
@@ -26,13 +36,19 @@ class AtomicFile {
 
   const std::string& temp_path() const { return temp_; }
   const std::string& target() const { return target_; }
-  /// Renames the temporary over the target (or hands it to the current OutputBatch, which does
-  /// so in its commit()); throws OutputError on failure, and for a read-only target.
+  /// The temporary's descriptor, open for writing until commit().
+  int fd() const { return fd_; }
+  /// Writes all `n` bytes at the descriptor's position; throws OutputError naming the target.
+  void write(const void* data, size_t n);
+  /// Flushes the temporary to disk (fsync) and renames it over the target (or hands it to the
+  /// current OutputBatch, which does so in its commit()); throws OutputError on failure, and for a
+  /// read-only target or one that is a link.
   void commit();
 
  private:
   std::string target_;
   std::string temp_;
+  int fd_ = -1;
   bool committed_ = false;
 };
 
@@ -46,15 +62,20 @@ class OutputBatch {
   OutputBatch(const OutputBatch&) = delete;
   OutputBatch& operator=(const OutputBatch&) = delete;
 
-  /// Renames every file handed over; throws OutputError on the first that cannot be.
+  /// Checks every target and temporary first, then renames every file handed over and syncs their
+  /// directories; throws OutputError if a file cannot be renamed.
   void commit();
+
+  /// A temporary handed over, with the identity (device, inode) it had when it was written.
+  struct Pending {
+    std::string temp, target;
+    dev_t device;
+    ino_t inode;
+  };
 
  private:
   friend class AtomicFile;
   friend std::string current_location(const std::string& target);
-  struct Pending {
-    std::string temp, target;
-  };
   std::vector<Pending> pending_;
   OutputBatch* outer_;
 };
@@ -64,7 +85,8 @@ class OutputBatch {
 std::string current_location(const std::string& target);
 
 /// Throws OutputError unless `target` is absent or a regular file this process may replace: an
-/// existing read-only file is not silently replaced, though rename() would allow it.
+/// existing read-only file is not silently replaced, though rename() would allow it; a link is
+/// refused; so is a name too long for the directory (with its temporary's suffix).
 void check_replaceable(const std::string& target);
 
 /// Throws OutputError unless a file can be created in `dir`: found before a long bake, not after.
@@ -74,8 +96,8 @@ void check_writable_directory(const std::string& dir);
 void ensure_directory(const std::string& dir);
 
 /// Removes the temporaries an earlier bake left in `dir` when it was killed (SIGKILL cannot be
-/// caught): hidden files named ".STEM.brdfbake-tmp.PID.EXT" whose process has ended (a bake
-/// running into the same directory keeps its own). Returns how many it removed.
+/// caught): every entry whose name is_temporary_name(). Only for a caller holding the directory's
+/// lock (output_dir.h): then no other bake is writing there. Returns how many it removed.
 int remove_stale_temporaries(const std::string& dir);
 
 /// Writes `text` to `path` atomically.

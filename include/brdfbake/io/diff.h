@@ -14,20 +14,42 @@
 namespace brdfbake {
 
 /// Tolerances; a value passes if it meets any tolerance given. With none given, the absolute
-/// tolerance of each channel is the larger of the two tables' stated error estimates for it.
+/// tolerance of each value comes from the golden table only: the channel's stated error estimate
+/// plus the storage rounding at the golden value (see rounding_allowance). A candidate never sets
+/// its own tolerance.
 struct DiffTolerance {
   std::optional<double> abs, rel;
   std::optional<int64_t> ulps;  ///< in the storage precision (the coarser of the two tables')
+  /// Compare values by position only: dimensions, axis sizes and channel count must agree; names,
+  /// axes and the model (a third-party LUT has no brdfbake attributes) are not compared.
+  bool ignore_metadata = false;
+
+  bool given() const { return abs || rel || ulps; }
 };
+
+/// How a file really stores its values, read from its pixels (EXR channel types, the KTX2
+/// vkFormat, a 16-bit PNG), never from its attributes.
+enum class PixelType { unorm16, half, float32 };
+
+/// "16-bit unsigned normalised", "half", "float".
+std::string name(PixelType p);
+/// The pixel type a writer uses for storage precision `p`.
+PixelType pixel_type(Precision p);
+/// Of two pixel types, the one that rounds more coarsely (unorm16 counts as coarser than half).
+PixelType coarser(PixelType a, PixelType b);
+/// One unit in the last place of `p` at magnitude |v| (for unorm16: 1 / 65535), the most two
+/// roundings of nearby values to `p` (half a unit each) can move them apart.
+double storage_unit(PixelType p, double v);
 
 /// The comparison of one channel.
 struct ChannelDiff {
   std::string name;
-  double abs_tolerance = 0;  ///< the absolute tolerance applied (given or defaulted), or -1 if none
+  double abs_tolerance = 0;  ///< the absolute tolerance applied (given, or the golden's estimate), or -1 if none
+  bool rounding = false;     ///< defaulted: each value may also differ by rounding_allowance()
   double max_abs = 0, max_rel = 0, rms = 0;
   int64_t max_ulps = 0;
   size_t exceeding = 0;  ///< values outside every tolerance
-  size_t worst = 0;      ///< texel of the largest absolute difference (or the first exceeding one)
+  size_t worst = 0;      ///< texel of the largest excess over the tolerance (none exceeding: the largest difference)
   double golden_value = 0, new_value = 0;
 };
 
@@ -38,7 +60,9 @@ struct TableDiff {
   std::vector<double> difference;         ///< |new - golden| per value (table layout), for heatmaps
   std::vector<bool> beyond;               ///< per value: outside every tolerance
   Table shape;                            ///< the golden table (axes, for coordinates and heatmaps)
-  Precision ulp_precision = Precision::float32;
+  PixelType ulp_type = PixelType::float32;  ///< the coarser of the two tables' pixel types
+  PixelType golden_pixels = PixelType::float32, candidate_pixels = PixelType::float32;
+  bool tolerance_given = false;             ///< false: the golden file's estimate and rounding
 
   bool equal() const;
 };
@@ -46,8 +70,17 @@ struct TableDiff {
 /// The table as its files hold it: each value rounded to the storage precision as the writers round.
 Table as_stored(Table t);
 
-/// Compares `candidate` with `golden`.
+/// Compares `candidate` with `golden`, whose real pixel types are given (the pixels of a file
+/// read back may differ from what its `precision` attribute says).
+TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol, PixelType golden_pixels,
+                      PixelType candidate_pixels);
+/// The same, with the pixel types of the two tables' storage (tables made in memory).
 TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol);
+
+/// The storage rounding a default tolerance allows at golden value g: two units in the last place
+/// of the coarser of the two pixel types at |g| (each file rounds by half a unit, the candidate's
+/// perhaps in the binade above). Nothing of the candidate but its pixel type counts.
+double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g);
 
 /// Two files, or two directories whose table files (.exr, .ktx2) are matched by name.
 struct PathDiff {
@@ -57,7 +90,8 @@ struct PathDiff {
   bool equal() const;
 };
 
-/// Reads and compares; throws ReadError for an unreadable, truncated or invalid file.
+/// Reads and compares; throws ReadError for an unreadable, truncated or invalid file, and for two
+/// directories without a table file between them ("nothing to compare").
 PathDiff diff_paths(const std::string& golden, const std::string& candidate, const DiffTolerance& tol);
 
 /// The coordinates of texel `texel` as "NoV 0.5, roughness 0.25 (texel 64, 32)".
@@ -74,5 +108,7 @@ void write_diff_heatmap(const TableDiff& d, const std::string& path);
 
 /// ULP distance between a and b in `p` (half or float), monotone across zero.
 int64_t ulp_distance(double a, double b, Precision p);
+/// The same in pixel type `p` (unorm16: steps of 1 / 65535).
+int64_t ulp_distance(double a, double b, PixelType p);
 
 }  // namespace brdfbake

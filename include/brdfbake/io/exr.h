@@ -15,8 +15,9 @@ namespace brdfbake {
 /// Writes `t` to `path` (atomically) at its storage precision; throws OutputError if it cannot.
 void write_exr(const Table& t, const std::string& path);
 
-/// Reads an EXR file's first part into a Table (io/reader.h's read_table dispatches here); throws
-/// ReadError naming `path`.
-Table read_exr(const std::string& path);
+/// Decodes the bytes of an EXR file (its first part) into a Table (io/reader.h's read_table reads
+/// the file and dispatches here); throws ReadError naming `path`. `pixels`, if given, receives how
+/// the file stores its values (half if any channel is), whatever its attributes say.
+Table decode_exr(const std::string& bytes, const std::string& path, Precision* pixels = nullptr);
 
 }  // namespace brdfbake

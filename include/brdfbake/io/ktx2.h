@@ -30,6 +30,7 @@ void write_ktx2(const Table& t, const std::string& path);
 
 /// Parses KTX 2.0 bytes (any uncompressed 16/32-bit float format, one level) into a Table;
 /// throws ReadError naming `path` on anything malformed, before allocating what it asks for.
-Table decode_ktx2(const std::vector<uint8_t>& bytes, const std::string& path);
+/// `pixels`, if given, receives how the file stores its values (by vkFormat, not by attributes).
+Table decode_ktx2(const std::vector<uint8_t>& bytes, const std::string& path, Precision* pixels = nullptr);
 
 }  // namespace brdfbake

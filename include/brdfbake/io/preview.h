@@ -15,6 +15,15 @@ struct PreviewOptions {
   bool normalise = true;  ///< stretch each channel's min..max to 0..1; false: values are shown as they are
 };
 
+/// Throws OutputError unless the colour config `options` resolves to (--ocio, else $OCIO, else the
+/// project's) can be read and has the display and view asked for: checked before a bake, not after.
+void check_preview_options(const PreviewOptions& options);
+
+/// The bytes of the colour-managed preview PNG of `t` (what write_preview writes; bake --check
+/// compares them). Throws OutputError for the colour config, std::runtime_error for a table
+/// that has no preview.
+std::string preview_png(const Table& t, const PreviewOptions& options = {});
+
 /// Writes the colour-managed preview PNG of `t` to `path` (atomically).
 void write_preview(const Table& t, const std::string& path, const PreviewOptions& options = {});
 

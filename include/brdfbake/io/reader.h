@@ -23,12 +23,24 @@ struct ReadError : std::runtime_error {
 inline constexpr uint64_t max_table_bytes = uint64_t(2) << 30;
 
 /// "exr" or "ktx2" by the file's first bytes, "" for anything else (or an unreadable file).
+/// It reads the file again: after read_table, take ReadFacts::format instead (a pipe reads once).
 std::string file_format(const std::string& path);
+
+/// "exr" or "ktx2" by a file's first bytes (at least 12 of them, if it has them), else "".
+std::string format_of_bytes(const std::string& head);
+
+/// What read_table found in the file itself, never taken from its attributes.
+struct ReadFacts {
+  std::string format;                   ///< "exr" or "ktx2"
+  Precision pixels = Precision::float32;  ///< how the values are stored: half if any channel is
+};
 
 /// Reads an EXR or KTX2 file (by its first bytes) into a Table. With brdfbake's attributes the
 /// axes, channels, kind and the rest of the self-description come back; otherwise the axes are
-/// generic ("x", "y", "z" on texel centres) and the channels keep the file's names.
-Table read_table(const std::string& path);
+/// generic ("x", "y", "z" on texel centres) and the channels keep the file's names. The file is
+/// read once, whatever it is (a regular file, a pipe, /dev/stdin: io/input_file.h), at most
+/// max_table_bytes + 1 MiB of it; `facts`, if given, receives what the file itself says.
+Table read_table(const std::string& path, ReadFacts* facts = nullptr);
 
 /// Rebuilds name, kind, axes, channel meanings, storage and attributes of `t` from the key/value
 /// self-description written by describe() (io/description.h); `file_channels` are the names the

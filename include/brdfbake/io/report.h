@@ -12,7 +12,7 @@ namespace brdfbake {
 struct TableReport {
   std::string name;
   std::string kind;
-  std::string size;  ///< "128x128" or "32"
+  std::string size;  ///< every axis: "128x128", "32" or "16x16x16"
   std::string method;
   double error_estimate = 0;
   double integration_ms = 0;
@@ -20,8 +20,9 @@ struct TableReport {
 
 TableReport report_of(const Table& t);
 
-/// The summary table printed after a bake.
-std::string summary_text(const std::vector<TableReport>& tables);
+/// The summary table printed after a bake, and (given `output_dir`) a last line saying where the
+/// files went.
+std::string summary_text(const std::vector<TableReport>& tables, const std::string& output_dir = "");
 
 /// {"tables": [{"name", "kind", "size", "method", "error_estimate", "integration_ms"}]}
 std::string report_json(const std::vector<TableReport>& tables);

@@ -18,4 +18,9 @@ std::string output_path(const TableSpec& spec, Format f, const std::string& dir)
 std::vector<std::string> write_table(const Table& t, const TableSpec& spec, const std::string& dir,
                                      const PreviewOptions& preview = {});
 
+/// write_table into `dir` as it is: a directory that has gone (removed during a bake) is an
+/// OutputError, not created again.
+std::vector<std::string> write_table_into(const Table& t, const TableSpec& spec, const std::string& dir,
+                                          const PreviewOptions& preview = {});
+
 }  // namespace brdfbake

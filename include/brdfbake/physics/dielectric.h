@@ -88,7 +88,11 @@ inline double beta_masking(double lambda_v, double lambda_t) {
   return beta_masking_given_v(log_gamma(1 + lambda_v), lambda_v, lambda_t);
 }
 
-/// The uncorrelated form pbrt-v4 uses for refraction, 1 / (1 + Lambda_v + Lambda_t).
-inline double uncorrelated_masking(double lambda_v, double lambda_t) { return 1 / (1 + lambda_v + lambda_t); }
+/// The height-correlated form of reflection, 1 / (1 + Lambda_v + Lambda_t) (Heitz 2014 eq. 99), which
+/// pbrt-v4 and Blender Cycles use for refraction too.
+inline double reflection_form_masking(double lambda_v, double lambda_t) { return 1 / (1 + lambda_v + lambda_t); }
+
+/// The separable form G1(v) G1(t) = 1 / ((1 + Lambda_v) (1 + Lambda_t)) (Walter 2007 eq. 23).
+inline double separable_masking(double lambda_v, double lambda_t) { return 1 / ((1 + lambda_v) * (1 + lambda_t)); }
 
 }  // namespace brdfbake::dielectric

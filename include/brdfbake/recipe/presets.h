@@ -7,9 +7,13 @@
 
 namespace brdfbake {
 
-/// Where presets are looked for, in order: $BRDFBAKE_PRESETS if set; the source tree's
-/// configs/presets (a build-tree binary); PREFIX/share/brdfbake/presets beside PREFIX/bin/ for
-/// an installed one (`executable` is the running binary's path).
+/// PREFIX/share/brdfbake for an installed binary `executable` (PREFIX/bin/brdfbake) whose data
+/// directory exists, else "" (a build-tree binary).
+std::string installed_data_directory(const std::string& executable);
+
+/// Where presets are looked for, in order: $BRDFBAKE_PRESETS if set; an installed binary's
+/// PREFIX/share/brdfbake/presets; the source tree's configs/presets (a build-tree binary).
+/// `executable` is the running binary's path.
 std::vector<std::string> preset_directories(const std::string& executable);
 
 /// The preset names (file stems of *.toml) in the first of `dirs` that exists, sorted.

@@ -28,4 +28,7 @@ Recipe load_recipe(const std::string& path);
 /// Parses and validates recipe text; `path` names it in messages.
 Recipe parse_recipe(const std::string& text, const std::string& path);
 
+/// The edit (Levenshtein) distance between a and b, for "did you mean" hints.
+size_t edit_distance(const std::string& a, const std::string& b);
+
 }  // namespace brdfbake

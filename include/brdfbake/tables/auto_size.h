@@ -17,6 +17,10 @@
 // Above a fixed NoV floor the error falls like 1/N^2.
 #pragma once
 
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "brdfbake/integrate/parallel.h"
 #include "brdfbake/tables/spec.h"
 #include "brdfbake/tables/table.h"
@@ -35,7 +39,22 @@ struct LookupError {
 };
 LookupError lookup_error(const Table& t, const Table& truth, Precision storage, double min_nov);
 
+/// What the size search tells a person while it runs (both optional). A search can take minutes
+/// (1024x1024 and its 4097x4097 reference for a float dfg table at lookup_tolerance 1e-4), so
+/// each measured size is reported before the next, larger one starts.
+struct AutoSizeObserver {
+  /// The progress reporter of one bake of the search, `stage` naming it ("trial 64x64",
+  /// "reference 257x257 for 64x64"); without it every bake reports to the plain `progress`.
+  std::function<ProgressFn(const std::string& stage)> stage;
+  /// One line per measured size: its lookup error against the tolerance, and what comes next.
+  std::function<void(const std::string& line)> log;
+};
+
 /// Bakes `spec` (auto_size set) at the smallest sufficient size; records the choice.
-Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress);
+Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress, const AutoSizeObserver& observer = {});
+
+/// The note for one measured size of the search: "64x64 float: lookup error 3.1e-04 > 1e-04;
+/// falling like 1/N^2, about 256x256 meets it; next 128x128", or "... <= 1e-04: chosen".
+std::string auto_size_note(const std::vector<int>& size, Precision storage, double error, double tolerance, bool last);
 
 }  // namespace brdfbake

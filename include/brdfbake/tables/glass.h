@@ -20,12 +20,23 @@ struct GlassModel {
   /// whole sphere (reflections below the horizon and refractions above it count), so that
   /// E_R + E_T = 1 exactly. For tests.
   bool masking_only_full_sphere = false;
+  /// Refraction through an interface with |eta - 1| below this is that of a smooth interface:
+  /// E_T = integral (1 - F(v.h)) G1(v) D (v.h) / mu dh over the visible normals, the
+  /// visible-normal average of 1 - F (t ~ -v, no masking of t), as Cycles' bsdf_microfacet_sample
+  /// treats it ("If the IOR is close enough to 1.0, just treat the interaction as specular":
+  /// 1e-4). 0: never.
+  double smooth_refraction_within = 0;
 };
 
 /// The flux albedo of reflection (value[0]) and transmission (value[1]) at mu = n.v, GGX or
 /// Beckmann width alpha and relative IOR eta = n_t / n_i, by the quadrature of glass.cpp at ladder
 /// level `level`, with its error estimates.
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, int level);
+
+/// The interface a glass or glass_eavg spec asks for.
+GlassModel glass_model(const TableSpec& spec);
+/// The relative eta = n_t / n_i at an IOR of the spec's IOR axis: IOR entering, 1 / IOR leaving.
+double glass_eta(const TableSpec& spec, double ior);
 
 Table bake_glass(const TableSpec& spec, const ProgressFn& progress);
 Table bake_glass_eavg(const TableSpec& spec, const ProgressFn& progress);

@@ -37,10 +37,12 @@ enum class FresnelModel {
   schlick,     ///< Schlick's F0 + (1 - F0)(1 - mu)^5
 };
 
-/// The masking-shadowing term of refraction.
+/// The masking-shadowing term of refraction (recipe key transmission_masking; name() gives the
+/// recipe's spelling).
 enum class TransmissionMasking {
-  height_correlated,  ///< G2 = B(1 + Lambda_i, 1 + Lambda_o), the Beta function (Heitz 2014 eq. 101)
-  uncorrelated,       ///< G2 = 1 / (1 + Lambda_i + Lambda_o), pbrt-v4's form
+  height_correlated,  ///< "height-correlated": G2 = B(1 + Lambda_i, 1 + Lambda_o), the Beta function (Heitz 2014 eq. 101)
+  separable,          ///< "separable": G2 = G1(i) G1(o) = 1 / ((1 + Lambda_i) (1 + Lambda_o)) (Walter 2007 eq. 23)
+  pbrt_cycles,        ///< "pbrt-cycles": G2 = 1 / (1 + Lambda_i + Lambda_o), the reflection form pbrt-v4 and Cycles use
 };
 
 /// Which side of a dielectric interface the light comes from.
@@ -96,6 +98,9 @@ struct TableSpec {
   FresnelModel fresnel = FresnelModel::dielectric;          ///< kind favg
   TransmissionMasking transmission = TransmissionMasking::height_correlated;  ///< glass
   GlassSide side = GlassSide::enter;                        ///< glass, glass_eavg
+  /// glass, glass_eavg: refraction through an interface with |eta - 1| below this is that of a
+  /// smooth interface (Cycles' bsdf_microfacet_sample: 1e-4); 0: never.
+  double smooth_refraction_within = 0;
   /// The IOR axis of favg (dielectric), glass and glass_eavg: size, range and mapping; for favg
   /// with Schlick the axis is F0 over [0, 1].
   Axis ior = ior_axis(16, Grid::texel_center, Mapping::linear, 1.0, 3.0);
@@ -131,6 +136,8 @@ std::string name(TableKind k);
 std::string name(SheenVisibility v);
 std::string name(FresnelModel f);
 std::string name(TransmissionMasking m);
+/// The recipe spellings of TransmissionMasking, in the enum's order.
+std::vector<std::string> transmission_masking_names();
 std::string name(GlassSide s);
 std::string name(DfgLayout l);
 std::string name(Precision p);

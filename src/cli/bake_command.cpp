@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -17,6 +16,7 @@
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
 #include "brdfbake/io/check.h"
+#include "brdfbake/io/input_file.h"
 #include "brdfbake/io/manifest.h"
 #include "brdfbake/io/output_dir.h"
 #include "brdfbake/io/reader.h"
@@ -39,9 +39,9 @@ int list_presets(const std::vector<std::string>& dirs) {
   size_t width = 0;
   for (const std::string& name : names) width = std::max(width, name.size());
   for (const std::string& name : names) {
-    std::ifstream in(preset_path(name, dirs));
-    std::string line;
-    std::getline(in, line);
+    // Through the capped reader: a preset directory may hold a FIFO or a huge file named *.toml.
+    const std::string text = read_input(preset_path(name, dirs), 65536, "the preset file");
+    const std::string line = text.substr(0, text.find('\n'));
     const std::string what = line.rfind("# ", 0) == 0 ? line.substr(2) : "";
     std::cout << (what.empty() ? name : name + std::string(width - name.size() + 2, ' ') + what) << "\n";
   }
@@ -195,6 +195,5 @@ int run_bake(BakeOptions o, CLI::App* command) {
   throw_if_stopped();  // a signal during the commit: the renames ran on, every file is new; still 130/143
   return 0;
 }
-
 
 }  // namespace brdfbake::cli

@@ -37,10 +37,6 @@ std::string unknown_command(const CLI::App& app, int argc, char** argv) {
          " (commands: " + all + "; see brdfbake --help)";
 }
 
-}  // namespace
-
-namespace {
-
 /// SIGINT / SIGTERM are recorded (integrate/cancel.h) and the work loops stop at their next check.
 /// sigaction without SA_RESTART (std::signal restarts): a blocking open, read or poll (a FIFO, a
 /// pipe, a terminal) returns EINTR, so the reader sees the stop instead of waiting on.
@@ -132,7 +128,7 @@ int main(int argc, char** argv) {
     brdfbake::throw_if_stopped();
     return code;
   } catch (const brdfbake::Interrupted& e) {
-    std::cerr << "brdfbake " << verb << ": " << e.what() << ": stopped; finished files are complete, no partial file remains\n";
+    std::cerr << "brdfbake " << verb << ": " << e.what() << ": stopped; no file was left half-written\n";
     return 128 + e.signal;
   } catch (const brdfbake::RecipeError& e) {
     return bad_input(verb, e);

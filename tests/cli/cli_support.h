@@ -10,7 +10,21 @@
 #include <sstream>
 #include <string>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BRDFBAKE_TEST_ASAN 1  // clang's spelling; GCC defines __SANITIZE_ADDRESS__
+#endif
+#endif
+
 namespace brdfbake::cli_test {
+
+/// Whether this test (and so the brdfbake it runs, built alike) is under AddressSanitizer
+/// (scripts/sanitize): ~5x slower, and its shadow memory cannot live under `ulimit -v`.
+#if defined(__SANITIZE_ADDRESS__) || defined(BRDFBAKE_TEST_ASAN)
+inline constexpr bool under_asan = true;
+#else
+inline constexpr bool under_asan = false;
+#endif
 
 namespace fs = std::filesystem;
 

@@ -20,16 +20,7 @@ namespace {
 
 /// The tables' size: under AddressSanitizer (scripts/sanitize) a bake is ~5x slower and one of
 /// 1/7 the texels is still long enough for every signal to land mid-bake.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define BRDFBAKE_TEST_ASAN 1  // clang's spelling; GCC defines __SANITIZE_ADDRESS__
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(BRDFBAKE_TEST_ASAN)
-constexpr int size = 192;
-#else
-constexpr int size = 512;
-#endif
+constexpr int size = under_asan ? 192 : 512;
 
 class Interrupt : public ::testing::Test {
  protected:

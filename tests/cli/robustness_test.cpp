@@ -171,7 +171,10 @@ TEST_F(Robustness, AFifoWithoutAWriterIsAnErrorNotAHang) {
 
 TEST_F(Robustness, ARecipeFromDevZeroIsRefusedAtItsCap) {
   // Before: read /dev/zero into memory until it ran out (1 GB and growing).
-  const Outcome o = run_limited("ulimit -v 4000000; exec " + binary() + " bake /dev/zero -q -o " + at("zero_out"), 30);
+  // The address-space limit (4 GB) makes reading on a failure, not a slow swap; AddressSanitizer's
+  // shadow memory cannot live under one, so there the message alone shows the cap.
+  const std::string limit = under_asan ? "" : "ulimit -v 4000000; ";
+  const Outcome o = run_limited(limit + "exec " + binary() + " bake /dev/zero -q -o " + at("zero_out"), 30);
   expect_one_line_exit_2(o, "/dev/zero: cannot read the recipe file: more than the 65536 bytes it may hold");
 }
 

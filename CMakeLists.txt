@@ -36,21 +36,25 @@ add_library(brdfbake_core
   src/integrate/monte_carlo.cpp
   src/tables/axis.cpp
   src/tables/table.cpp
-  src/tables/dfg.cpp
-  src/tables/energy.cpp
-  src/tables/g1.cpp
-  src/tables/sheen.cpp
-  src/tables/diffuse.cpp
-  src/tables/favg.cpp
-  src/tables/glass.cpp
-  src/tables/combine.cpp
-  src/recipe/presets.cpp
-  src/tables/bake.cpp
-  src/tables/reflection.cpp
-  src/tables/spec.cpp
-  src/tables/ladder.cpp
-  src/tables/auto_size.cpp
+  src/tables/job.cpp
+  src/tables/keys.cpp
+  src/kinds/registry.cpp
+  src/kinds/reflection.cpp
+  src/kinds/dfg.cpp
+  src/kinds/energy.cpp
+  src/kinds/eavg.cpp
+  src/kinds/g1.cpp
+  src/kinds/sheen.cpp
+  src/kinds/diffuse.cpp
+  src/kinds/favg.cpp
+  src/kinds/ior_keys.cpp
+  src/kinds/glass.cpp
+  src/bake/bake.cpp
+  src/bake/combine.cpp
+  src/bake/auto_size.cpp
+  src/recipe/keys.cpp
   src/recipe/recipe.cpp
+  src/recipe/presets.cpp
   src/chart/tradeoff.cpp
   src/io/atomic_file.cpp
   src/io/output_dir.cpp
@@ -73,6 +77,7 @@ add_library(brdfbake_core
 add_library(brdfbake::brdfbake ALIAS brdfbake_core)
 target_include_directories(brdfbake_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>  # the private headers: kinds/, ..., for the tests
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb

@@ -3,7 +3,7 @@
 // texel (mu = 0.5, alpha = 0.25), and of the peers' float NDF estimator.
 #include <benchmark/benchmark.h>
 
-#include "brdfbake/tables/reflection_mc.h"
+#include "kinds/reflection_mc.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 
 #include "brdfbake/integrate/vector_clones.h"
 #include "brdfbake/integrate/half_vector_quadrature.h"
-#include "brdfbake/tables/reflection.h"
+#include "kinds/reflection.h"
 
 namespace {
 
@@ -80,9 +80,9 @@ long evaluations(const HalfVectorQuadrature& q, const std::vector<double>& alpha
 }
 
 void dfg_table(benchmark::State& state) {
-  const QuadratureLevel& level = quadrature_levels()[state.range(0)];
+  const QuadratureLevel& level = quadrature_levels()[all_levels[state.range(0)]];
   const int threads = static_cast<int>(state.range(1));
-  state.SetLabel(level.name);
+  state.SetLabel(name(all_levels[state.range(0)]));
   const HalfVectorQuadrature q(level.order);
   const std::vector<double> a = alphas();
   DfgTable table(size, std::vector<Estimate<2>>(size));
@@ -105,7 +105,7 @@ void dfg_table(benchmark::State& state) {
 
 void ladder(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) {
-    for (int l = 0; l < static_cast<int>(quadrature_levels().size()); ++l) b->Args({l, threads});
+    for (int l = 0; l < static_cast<int>(level_count); ++l) b->Args({l, threads});
   }
   b->ArgNames({"level", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }

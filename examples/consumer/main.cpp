@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
   try {
     const brdfbake::Recipe recipe = brdfbake::load_recipe(argv[1]);
     bool all_equal = true;
-    for (const brdfbake::TableSpec& spec : recipe.tables) {
-      const brdfbake::Table baked = brdfbake::bake(spec);
+    for (const brdfbake::TableJob& job : recipe.tables) {
+      const brdfbake::TableOutput& spec = brdfbake::output_of(job);
+      const brdfbake::Table baked = brdfbake::bake(job);
       const brdfbake::Table file = brdfbake::read_table(std::string(argv[2]) + "/" + spec.name + ".exr");
       brdfbake::DiffTolerance exact;
       exact.ulps = 0;  // the same recipe gives the same bits, in-process or from the tool

@@ -15,6 +15,6 @@
 #include "brdfbake/io/writer.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 #include "brdfbake/version.h"

@@ -8,22 +8,23 @@
 #include <limits>
 
 #include "brdfbake/tables/bake.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 
 namespace {
 
-TableSpec model_spec(TableKind kind, bool quick) {
-  TableSpec s;
-  s.kind = kind;
-  s.name = name(kind);
-  const int n = kind == TableKind::dfg ? (quick ? 32 : 128) : kind == TableKind::g1 ? (quick ? 16 : 64) : (quick ? 16 : 32);
+/// The tables the ladders were measured on: 128 x 128 DFG, 64 x 64 g1, 32 x 32 energy.
+Job model_spec(const KindInfo& kind, bool quick) {
+  Job s;
+  s.kind = &kind;
+  s.name = std::string(kind.name);
+  const int n = kind.name == "dfg" ? (quick ? 32 : 128) : kind.name == "g1" ? (quick ? 16 : 64) : (quick ? 16 : 32);
   s.size = {n, n};
   return s;
 }
 
-ChartMethod monte_carlo_method(TableKind kind, bool quick, Sampler s, PointSet p, bool peers = false) {
+ChartMethod monte_carlo_method(const KindInfo& kind, bool quick, Sampler s, PointSet p, bool peers = false) {
   ChartMethod m;
   m.spec = model_spec(kind, quick);
   m.spec.method = Method::mc;
@@ -58,16 +59,16 @@ void compare(const Table& t, const Table& ref, ChartPoint& p, Table* map) {
 
 }  // namespace
 
-std::vector<ChartMethod> chart_methods(TableKind kind, bool quick) {
+std::vector<ChartMethod> chart_methods(const KindInfo& kind, bool quick) {
   std::vector<ChartMethod> methods;
   ChartMethod q;
   q.label = "quadrature";
   q.spec = model_spec(kind, quick);
   q.spec.method = Method::quadrature;
-  for (int level = 0; level + 1 < static_cast<int>(quadrature_ladder().size()); ++level) q.ladder.push_back(level);
+  for (size_t level = 0; level + 1 < level_count; ++level) q.ladder.push_back(static_cast<int>(level));  // the finest is the reference
   q.heatmap = true;
   methods.push_back(q);
-  const bool lambda = kind == TableKind::g1;
+  const bool lambda = kind.mc_needs_back_facing_normals;
   const std::vector<Sampler> samplers =
       lambda ? std::vector<Sampler>{Sampler::uniform, Sampler::cosine, Sampler::ndf}
              : std::vector<Sampler>{Sampler::uniform, Sampler::cosine, Sampler::ndf, Sampler::vndf, Sampler::vndf_caps, Sampler::vndf_bounded};
@@ -85,28 +86,29 @@ ChartResult run_chart(const ChartOptions& options) {
     if (options.log) options.log(m);
   };
   Table dfg_reference;
-  for (TableKind kind : {TableKind::dfg, TableKind::energy, TableKind::g1}) {
-    TableSpec ref_spec = model_spec(kind, options.quick);
+  for (const KindInfo* charted : {&kind_named("dfg"), &kind_named("energy"), &kind_named("g1")}) {
+    const KindInfo& kind = *charted;
+    Job ref_spec = model_spec(kind, options.quick);
     ref_spec.method = Method::quadrature;
-    ref_spec.quadrature_level = static_cast<int>(quadrature_ladder().size()) - 1;
+    ref_spec.quadrature_level = Level::finest;
     const Table ref = bake(ref_spec);
-    if (kind == TableKind::dfg) dfg_reference = ref;
+    if (kind.name == "dfg") dfg_reference = ref;
     for (const ChartMethod& m : chart_methods(kind, options.quick)) {
       double last_time = 0;
       int last_step = 0;
       for (int step : m.ladder) {
         const bool mc = m.spec.method == Method::mc;
         if (mc && last_step > 0 && last_time * step / last_step > options.budget_ms) break;
-        TableSpec s = m.spec;
+        Job s = m.spec;
         if (mc) {
           s.mc.samples = std::max(step, s.mc.replicas);
         } else {
-          s.quadrature_level = step;
+          s.quadrature_level = all_levels[step];
         }
         const Table t = bake(s);
-        ChartPoint p{name(kind), m.label, mc ? std::to_string(step) : quadrature_ladder()[step].name, t.integration_ms};
+        ChartPoint p{std::string(kind.name), m.label, mc ? std::to_string(step) : name(all_levels[step]), t.integration_ms};
         const bool map_here = m.heatmap && (mc ? step == peer_samples : step == 0);
-        ErrorMap map{name(kind), m.label, make_table("error", name(kind), t.axes, {{"|error|", "largest over channels"}})};
+        ErrorMap map{std::string(kind.name), m.label, make_table("error", std::string(kind.name), t.axes, {{"|error|", "largest over channels"}})};
         compare(t, ref, p, map_here ? &map.errors : nullptr);
         if (map_here) result.maps.push_back(std::move(map));
         result.points.push_back(p);
@@ -121,7 +123,7 @@ ChartResult run_chart(const ChartOptions& options) {
   for (const ChartPoint& p : result.points) {
     if (p.kind == "dfg" && p.method.rfind("peers", 0) == 0 && p.parameter == std::to_string(peer_samples)) peer = &p;
   }
-  TableSpec a = model_spec(TableKind::dfg, options.quick);
+  Job a = model_spec(kind_named("dfg"), options.quick);
   a.method = Method::automatic;
   a.tolerance = 1e-6;
   const Table automatic = bake(a);

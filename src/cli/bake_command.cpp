@@ -49,25 +49,29 @@ int list_presets(const std::vector<std::string>& dirs) {
 }
 
 /// What a bake will write, and what writes each: the tables' files, the manifest, the report.
-std::vector<PlannedFile> planned_files(const std::string& dir, const std::vector<const TableSpec*>& specs,
+std::vector<PlannedFile> planned_files(const std::string& dir, const std::vector<const TableJob*>& specs,
                                        const std::string& manifest, const std::string& report) {
   std::vector<PlannedFile> files;
-  for (const TableSpec* spec : specs) {
-    for (Format f : spec->formats) files.push_back({output_path(*spec, f, dir), "table '" + spec->name + "' (" + name(f) + ")"});
+  for (const TableJob* job : specs) {
+    const TableOutput& spec = output_of(*job);
+    for (Format f : spec.formats) files.push_back({output_path(spec, f, dir), "table '" + spec.name + "' (" + name(f) + ")"});
   }
   files.push_back({manifest, "the manifest"});
   if (!report.empty()) files.push_back({report, "--report"});
   return files;
 }
 
-bool makes_preview(const TableSpec* spec) { return std::count(spec->formats.begin(), spec->formats.end(), Format::png) > 0; }
+bool makes_preview(const TableJob* job) {
+  const TableOutput& spec = output_of(*job);
+  return std::count(spec.formats.begin(), spec.formats.end(), Format::png) > 0;
+}
 
 /// Every precondition of the writing, checked before baking (found now, not after a long bake):
 /// no two outputs are one file, the previews' colour config, display and view exist, and no file
 /// the bake would replace is read-only, a link or named too long (all before anything is created);
 /// then the output directory exists, is locked for this bake until the commit and takes files;
 /// last, with the lock held, the temporaries of a killed bake are removed.
-std::unique_ptr<DirectoryLock> prepare_output(const std::string& dir, const std::vector<const TableSpec*>& specs,
+std::unique_ptr<DirectoryLock> prepare_output(const std::string& dir, const std::vector<const TableJob*>& specs,
                                               const std::string& manifest, const std::string& report,
                                               const PreviewOptions& preview) {
   const std::vector<PlannedFile> files = planned_files(dir, specs, manifest, report);
@@ -87,14 +91,15 @@ std::unique_ptr<DirectoryLock> prepare_output(const std::string& dir, const std:
 
 /// bake --check: what must hold before baking. The previews' colour config (previews are compared
 /// byte for byte); a --report FILE is writable and none of the golden files (it would replace one).
-void prepare_check(const BakeOptions& o, const std::vector<const TableSpec*>& specs) {
+void prepare_check(const BakeOptions& o, const std::vector<const TableJob*>& specs) {
   if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(o.preview);
   if (o.report.empty()) return;
   std::error_code ec;
   const std::filesystem::path report = std::filesystem::weakly_canonical(o.report, ec);
-  for (const TableSpec* spec : specs) {
-    for (Format f : spec->formats) {
-      const std::string golden = output_path(*spec, f, o.check);
+  for (const TableJob* job : specs) {
+    const TableOutput& spec = output_of(*job);
+    for (Format f : spec.formats) {
+      const std::string golden = output_path(spec, f, o.check);
       if (!ec && report == std::filesystem::weakly_canonical(golden, ec)) {
         throw UsageError("--report " + o.report + ": is the golden file " + golden + " that --check compares");
       }
@@ -147,12 +152,12 @@ int run_bake(BakeOptions o, CLI::App* command) {
   o.recipe = source.file;
   const Recipe recipe = load_recipe(o.recipe);
   const std::set<std::string> only(o.only.begin(), o.only.end());
-  std::vector<const TableSpec*> specs;  // the tables --only selects, or all of them
-  for (const TableSpec& s : recipe.tables) {
-    if (only.empty() || only.count(s.name)) specs.push_back(&s);
+  std::vector<const TableJob*> specs;  // the tables --only selects, or all of them
+  for (const TableJob& s : recipe.tables) {
+    if (only.empty() || only.count(output_of(s).name)) specs.push_back(&s);
   }
   for (const std::string& name : only) {
-    const auto named = [&](const TableSpec* s) { return s->name == name; };
+    const auto named = [&](const TableJob* s) { return output_of(*s).name == name; };
     if (std::none_of(specs.begin(), specs.end(), named)) throw UsageError("--only " + name + ": no table of that name in " + o.recipe);
   }
   if (command->get_option("--output")->count() > 0 && o.output_dir.empty()) throw UsageError("-o: the output directory must not be empty");
@@ -174,9 +179,9 @@ int run_bake(BakeOptions o, CLI::App* command) {
   tables.reserve(specs.size());  // the manifest points into it
   {
     ProgressLine progress(!o.quiet, checking ? "comparing" : "writing");
-    for (const TableSpec* s : specs) {
-      const TableSpec& spec = *s;
-      tables.push_back(bake_with_progress(spec, progress));
+    for (const TableJob* s : specs) {
+      const TableOutput& spec = output_of(*s);
+      tables.push_back(bake_with_progress(*s, progress));
       const Table& table = tables.back();
       for (const std::string& w : table.warnings) std::cerr << "brdfbake bake: warning: table '" << table.name << "': " << w << "\n";
       if (checking) check_table(table, spec, o.check, o.tolerance, o.preview, check);

@@ -69,8 +69,11 @@ void ProgressLine::note(const std::string& line) {
 
 namespace {
 
-Table bake_observed(const TableSpec& spec, ProgressLine& progress) {
-  if (!spec.auto_size) return bake(spec, progress.reporter(spec.name));
+Table bake_observed(const TableJob& job, ProgressLine& progress) {
+  const std::string& table = output_of(job).name;
+  const Job* single = std::get_if<Job>(&job);
+  if (!single || !single->auto_size) return bake(job, progress.reporter(table));
+  const Job& spec = *single;
   AutoSizeObserver observer;
   observer.stage = [&](const std::string& stage) { return progress.reporter(spec.name + " (size = auto, " + stage + ")", "measuring"); };
   observer.log = [&](const std::string& line) { progress.note("brdfbake bake: table '" + spec.name + "': size = auto: " + line); };
@@ -80,12 +83,12 @@ Table bake_observed(const TableSpec& spec, ProgressLine& progress) {
 
 }  // namespace
 
-Table bake_with_progress(const TableSpec& spec, ProgressLine& progress) {
+Table bake_with_progress(const TableJob& job, ProgressLine& progress) {
   try {
-    return bake_observed(spec, progress);
+    return bake_observed(job, progress);
   } catch (const Interrupted&) {
     // Every file of a bake appears at its end, together, so a stop while baking keeps none of it.
-    progress.note("brdfbake bake: stopped while baking table '" + spec.name +
+    progress.note("brdfbake bake: stopped while baking table '" + output_of(job).name +
                   "'; nothing of this bake was written, the output directory is as it was");
     throw;
   }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "brdfbake/integrate/parallel.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake::cli {
@@ -46,6 +46,6 @@ class ProgressLine {
 /// Bakes `spec` with the progress line: a size = "auto" table shows each trial size as a stage
 /// of its own and notes the lookup error measured at each before the next, larger one starts.
 /// Stopped (SIGINT, SIGTERM), it notes that nothing of the bake was kept, and rethrows.
-Table bake_with_progress(const TableSpec& spec, ProgressLine& progress);
+Table bake_with_progress(const TableJob& job, ProgressLine& progress);
 
 }  // namespace brdfbake::cli

@@ -4,7 +4,10 @@
 #include "brdfbake/integrate/vector_clones.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace brdfbake {
@@ -248,28 +251,36 @@ constexpr QuadratureOrder ladder_order(int n_s_high, int n_s_low, int n_phi_high
 
 }  // namespace
 
-std::span<const QuadratureLevel> quadrature_levels() {
+const PerLevel<QuadratureLevel>& quadrature_levels() {
   // Measured on the 128 x 128 DFG table (max estimate; max true error against a high-order
   // reference; time on 1 thread / wall time on 2 threads, 2-core AVX-512 Zen 5 machine under
   // load from other builds: bench/quadrature_bench.cpp, where the unloaded default took 32 / 18).
   // The float levels' estimates are floored by their rounding term, ~5e-7 where A ~ 1; their
   // true error, ~1.4e-7, is float rounding. The levels' n_s_low, not n_phi, sets the estimate:
   // 3, 4, 5 nodes give 2e-5, 1.3e-6 and 5.4e-7 (the floor).
-  static const QuadratureLevel levels[] = {
+  static const PerLevel<QuadratureLevel> levels{
       // est 2.2e-5, err 1.4e-7; 18 ms / 11 ms
-      {"draft", ladder_order(5, 3, 10, 7, true), 2.2e-5},
+      {ladder_order(5, 3, 10, 7, true), 2.2e-5},
       // est 1.25e-6, err 1.4e-7; 20 ms / 13 ms
-      {"half", ladder_order(6, 4, 10, 8, true), 1.25e-6},
+      {ladder_order(6, 4, 10, 8, true), 1.25e-6},
       // est 5.4e-7, err 1.4e-7; 20 ms / 13 ms
-      {"float", ladder_order(6, 5, 10, 8, true), 5.4e-7},
+      {ladder_order(6, 5, 10, 8, true), 5.4e-7},
       // est 3.4e-8, err 1.3e-10; 33 ms / 21 ms
-      {"single", ladder_order(7, 5, 12, 9, false), 3.4e-8},
+      {ladder_order(7, 5, 12, 9, false), 3.4e-8},
       // est 4.3e-10, err 6.5e-12 (the skipped G2 layers, within layer_threshold); 41 / 25 ms
-      {"default", QuadratureOrder{}, 4.4e-10},
+      {QuadratureOrder{}, 4.4e-10},
       // est 1.5e-13, err 3e-15; 78 ms / 54 ms
-      {"fine", ladder_order(10, 8, 20, 16, false, 1e-15), 1.5e-13},
-  };
+      {ladder_order(10, 8, 20, 16, false, 1e-15), 1.5e-13}};
   return levels;
+}
+
+const HalfVectorQuadrature& half_vector_rule(Level level) {
+  static std::mutex lock;
+  static std::array<std::unique_ptr<HalfVectorQuadrature>, level_count> rules;
+  std::lock_guard<std::mutex> guard(lock);
+  auto& rule = rules[static_cast<size_t>(level)];
+  if (!rule) rule = std::make_unique<HalfVectorQuadrature>(quadrature_levels()[level].order);
+  return *rule;
 }
 
 }  // namespace brdfbake

@@ -12,16 +12,4 @@ double student_t_975(int r) {
   return nu < 1 ? std::numeric_limits<double>::infinity() : nu <= 30 ? t[nu - 1] : 1.96;
 }
 
-std::string_view name(Sampler s) {
-  switch (s) {
-    case Sampler::uniform: return "uniform";
-    case Sampler::cosine: return "cosine";
-    case Sampler::ndf: return "ndf";
-    case Sampler::vndf: return "vndf";
-    case Sampler::vndf_caps: return "vndf-caps";
-    case Sampler::vndf_bounded: return "vndf-bounded";
-  }
-  return "?";
-}
-
 }  // namespace brdfbake

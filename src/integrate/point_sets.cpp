@@ -47,15 +47,6 @@ uint32_t laine_karras(uint32_t x, uint32_t seed) {
 
 }  // namespace
 
-std::string_view name(PointSet p) {
-  switch (p) {
-    case PointSet::hammersley: return "hammersley";
-    case PointSet::sobol: return "sobol";
-    case PointSet::prng: return "prng";
-  }
-  return "?";
-}
-
 uint32_t reverse_bits(uint32_t i) {
   i = (i << 16) | (i >> 16);
   i = ((i & 0x00ff00ffu) << 8) | ((i & 0xff00ff00u) >> 8);

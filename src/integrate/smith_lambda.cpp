@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brdfbake/integrate/gauss_legendre.h"
+#include "brdfbake/physics/charlie.h"
 #include "brdfbake/physics/constants.h"
 
 namespace brdfbake {
@@ -121,6 +123,32 @@ Estimate<1> lambda_numeric(const IsotropicNdf& ndf, double mu, LambdaOrder order
   // 2^-52 (16 + 1 / (1 - mu)) of it. Values below 1e-18 (Beckmann's tails reach 1e-60) are
   // resolved in absolute terms only.
   e.error[0] = std::abs(sum[0] - sum[1]) / mu + 0x1p-52 * (16 + 1 / (1 - mu)) * e.value[0] + 1e-18;
+  return e;
+}
+
+Estimate<1> charlie_mu_lambda(double mu, double r, const LambdaOrder& order) {
+  Estimate<1> e;
+  if (mu >= 1) return e;
+  const double sin_o = std::sqrt(sin2_of(mu)), theta_k = std::atan2(mu, sin_o), span = pi / 2 - theta_k;
+  // D's horizon lobe has width ~ 1 / sqrt(k) in theta, 1 / (2 sqrt(k) span) in y near y = 1.
+  const double finest = std::clamp(0.25 * std::sqrt(r) / span, 0x1p-12, 0.5);
+  const std::vector<Panel> panels = graded_panels(0, 1, 1, finest, 0.5);
+  const int n[2] = {order.n_high, order.n_low};
+  double sum[2] = {0, 0};
+  for (int o = 0; o < 2; ++o) {
+    const Rule1D rule = composite(gauss_legendre(n[o]), panels);
+    for (int i = 0; i < rule.size(); ++i) {
+      const double y = rule.x[i], above = span * y * y;  // theta - theta_k
+      const double sin_t = std::sin(theta_k + above), cos_t = std::cos(theta_k + above);
+      // A - B = sin(theta - theta_k) and A + B = cos(theta - theta_o) (see smith_lambda.h).
+      const double a_minus_b = std::sin(above), a_plus_b = cos_t * mu + sin_t * sin_o;
+      const double root = std::sqrt(std::max(0.0, a_minus_b * a_plus_b)), b = mu * cos_t;
+      const double g = 2 * (root - b * std::atan2(root, b));
+      sum[o] += rule.w[i] * 2 * span * y * charlie::D_sin2(sin_t * sin_t, r) * g * sin_t;
+    }
+  }
+  e.value[0] = sum[0];
+  e.error[0] = std::abs(sum[0] - sum[1]) + 32 * 0x1p-53 * sum[0];
   return e;
 }
 

@@ -347,7 +347,7 @@ std::vector<double> parse_c_include(const std::string& text, const std::string& 
   return literal_values(text.substr(newline + 1), half, path);
 }
 
-void check_table(const Table& t, const TableSpec& spec, const std::string& golden_dir, const DiffTolerance& tol,
+void check_table(const Table& t, const TableOutput& spec, const std::string& golden_dir, const DiffTolerance& tol,
                  const PreviewOptions& preview, PathDiff& out) {
   for (Format f : spec.formats) {
     const std::string path = output_path(spec, f, golden_dir);

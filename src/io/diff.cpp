@@ -12,7 +12,7 @@
 
 #include "brdfbake/io/preview.h"
 #include "brdfbake/io/reader.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 
 namespace brdfbake {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brdfbake/io/description.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 
 namespace brdfbake {
 

@@ -10,7 +10,7 @@
 #include "brdfbake/io/exr.h"
 #include "brdfbake/io/input_file.h"
 #include "brdfbake/io/ktx2.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 
 namespace brdfbake {
 

@@ -13,17 +13,17 @@
 
 namespace brdfbake {
 
-std::string output_path(const TableSpec& spec, Format f, const std::string& dir) {
+std::string output_path(const TableOutput& spec, Format f, const std::string& dir) {
   return (std::filesystem::path(dir) / (spec.name + extension(f))).string();
 }
 
-std::vector<std::string> write_table(const Table& t, const TableSpec& spec, const std::string& dir,
+std::vector<std::string> write_table(const Table& t, const TableOutput& spec, const std::string& dir,
                                      const PreviewOptions& preview) {
   ensure_directory(dir);
   return write_table_into(t, spec, dir, preview);
 }
 
-std::vector<std::string> write_table_into(const Table& t, const TableSpec& spec, const std::string& dir,
+std::vector<std::string> write_table_into(const Table& t, const TableOutput& spec, const std::string& dir,
                                           const PreviewOptions& preview) {
   std::vector<std::string> written;
   for (Format f : spec.formats) {

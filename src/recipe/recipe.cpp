@@ -12,14 +12,13 @@
 
 #include "brdfbake/io/input_file.h"
 #include "brdfbake/io/ktx2.h"
-#include "brdfbake/tables/combine.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
+#include "recipe/keys.h"
 
 namespace brdfbake {
 
 namespace {
 
-constexpr int min_size = 2, max_size = 4096, max_size_3d = 256;
 constexpr double min_lookup_tolerance = 2e-5;  ///< size = "auto" (see where it is checked)
 /// Recipes are a few kB (the largest preset is 2 kB); the recipe fuzzer runs inputs up to this size.
 constexpr size_t max_recipe_bytes = 65536;
@@ -28,8 +27,8 @@ constexpr size_t max_recipe_bytes = 65536;
 constexpr int max_recipe_nesting = 32;
 
 /// The smallest tolerance method = "auto" can be asked for: the error the ladder's finest level
-/// measured for the kind on the default tables (tables/ladder.h).
-double reachable_tolerance(TableKind kind) { return quadrature_ladder().back().expected_error(kind); }
+/// measured for the kind on its default tables.
+double reachable_tolerance(const KindInfo& kind) { return kind.expected_error[Level::finest]; }
 
 /// Edit distance, for "did you mean".
 size_t distance(const std::string& a, const std::string& b) {
@@ -47,13 +46,7 @@ size_t distance(const std::string& a, const std::string& b) {
   return d[b.size()];
 }
 
-std::string one_of(const std::vector<std::string>& allowed) {
-  std::string s;
-  for (size_t i = 0; i < allowed.size(); ++i) {
-    s += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
-  }
-  return s;
-}
+std::string one_of(const std::vector<std::string>& allowed) { return KeySource::one_of(allowed); }
 
 /// The index of the character that ends the string starting at text[at] (a quote): TOML's basic
 /// ("...", escapes) and literal ('...') strings, and their multi-line forms ("""...""", '''...''');
@@ -123,6 +116,67 @@ void check_recipe_limits(std::string_view text, const std::string& path) {
   }
 }
 
+/// The keys every single-kind entry may have, read below; each kind's own keys are learnt from
+/// its option reader (keys_of).
+const std::set<std::string, std::less<>>& common_keys() {
+  static const std::set<std::string, std::less<>> keys{
+      "name", "kind", "size", "distribution", "masking", "roughness_axis", "grid", "precision", "formats", "ktx2_format",
+      "method", "tolerance", "sampler", "points", "samples", "replicas", "seed", "arithmetic", "lookup_tolerance",
+      "lookup_min_nov"};
+  return keys;
+}
+
+/// The engine-layout keys of the kinds over (mu, roughness) that offer them.
+const std::set<std::string, std::less<>>& engine_layout_keys() {
+  static const std::set<std::string, std::less<>> keys{"transpose", "min_mu", "compat_shipped"};
+  return keys;
+}
+
+/// The keys of its own that `kind` reads: its option reader run over no keys, and the engine layout's.
+std::set<std::string, std::less<>> keys_of(const KindInfo& kind) {
+  KeyRecorder recorder;
+  Job job;
+  job.kind = &kind;
+  job.size.assign(kind.dimensions, min_table_size);
+  kind.read_options(recorder, job);
+  std::set<std::string, std::less<>> keys = recorder.keys();
+  if (kind.engine_layout) keys.insert(engine_layout_keys().begin(), engine_layout_keys().end());
+  return keys;
+}
+
+/// Every key some kind's table may have.
+const std::set<std::string, std::less<>>& known_keys() {
+  static const std::set<std::string, std::less<>> keys = [] {
+    std::set<std::string, std::less<>> all = common_keys();
+    for (const KindInfo* k : kinds()) {
+      const auto own = keys_of(*k);
+      all.insert(own.begin(), own.end());
+    }
+    return all;
+  }();
+  return keys;
+}
+
+/// The kinds that read `key`, "favg, glass, glass_eavg".
+std::string kinds_taking(const std::string& key) {
+  std::string list;
+  for (const KindInfo* k : kinds()) {
+    if (keys_of(*k).count(key)) list += (list.empty() ? "" : ", ") + std::string(k->name);
+  }
+  return list;
+}
+
+/// Keys of a multi-channel table that set its shared axes and storage: table-level only.
+const std::set<std::string, std::less<>>& shared_keys() {
+  static const std::set<std::string, std::less<>> keys{"size", "grid", "roughness_axis", "precision", "ior", "ior_mapping",
+                                                       "ior_clamp", "transpose", "min_mu", "compat_shipped", "ktx2_format"};
+  return keys;
+}
+
+constexpr EnumNames roughness_axis_names{std::pair{Mapping::squared, std::string_view("perceptual")},
+                                         std::pair{Mapping::linear, std::string_view("alpha")}};
+constexpr EnumNames arithmetic_names{std::pair{false, std::string_view("double")}, std::pair{true, std::string_view("float")}};
+
 /// Reads one recipe, keeping the file name and the line of every message.
 class Reader {
  public:
@@ -134,9 +188,13 @@ class Reader {
     throw RecipeError(one_line(path_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what));
   }
 
+  KeyReader keys(const toml::table& t, const std::string& where) const {
+    return KeyReader(t, where, [this](const toml::node* at, const std::string& what) { fail(at, what); });
+  }
+
   /// Rejects keys outside `known`, suggesting the nearest one.
-  void check_keys(const toml::table& t, const std::set<std::string>& known,
-                  const std::string& where) const {
+  template <class Set>
+  void check_keys(const toml::table& t, const Set& known, const std::string& where) const {
     for (const auto& [key, node] : t) {
       const std::string k(key.str());
       if (known.count(k)) continue;
@@ -148,394 +206,253 @@ class Reader {
     }
   }
 
-  std::string string(const toml::table& t, const std::string& key, const std::string& fallback,
-                     const std::string& where) const {
-    const toml::node* n = t.get(key);
-    if (!n) return fallback;
-    if (!n->is_string()) fail(n, "key '" + key + "' in " + where + " must be a string");
-    return n->value<std::string>().value();
-  }
-
-  /// A string key whose value must be one of `allowed`; returns its index.
-  size_t choice(const toml::table& t, const std::string& key, const std::vector<std::string>& allowed,
-                size_t fallback, const std::string& where) const {
-    const toml::node* n = t.get(key);
-    if (!n) return fallback;
-    const std::string v = string(t, key, "", where);
-    const auto it = std::find(allowed.begin(), allowed.end(), v);
-    if (it == allowed.end()) {
-      fail(n, "key '" + key + "' in " + where + " is '" + v + "', expected " + one_of(allowed));
+  /// The keys present that no reader asked for: another kind's ("applies only to kind ...").
+  void refuse_unread(KeyReader& r) const {
+    for (const std::string& key : r.unread()) {
+      const std::string takers = kinds_taking(key);
+      r.fail(key, r.key_in(key) + (takers.empty() ? " is not used here" : " applies only to kind " + takers));
     }
-    return static_cast<size_t>(it - allowed.begin());
-  }
-
-  int64_t integer(const toml::table& t, const std::string& key, int64_t lo, int64_t hi, int64_t fallback,
-                  const std::string& where) const {
-    const toml::node* n = t.get(key);
-    if (!n) return fallback;
-    if (!n->is_integer()) fail(n, "key '" + key + "' in " + where + " must be an integer");
-    const int64_t v = n->value<int64_t>().value();
-    if (v < lo || v > hi) {
-      fail(n, "key '" + key + "' in " + where + " is " + std::to_string(v) + ", outside [" +
-                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return v;
-  }
-
-  /// A finite positive number (integer or float).
-  double positive(const toml::table& t, const std::string& key, const std::string& where) const {
-    const toml::node* n = t.get(key);
-    if (!n) return 0;
-    if (!n->is_number()) fail(n, "key '" + key + "' in " + where + " must be a number");
-    const double v = n->value<double>().value();
-    if (!std::isfinite(v) || v <= 0) fail(n, "key '" + key + "' in " + where + " must be a finite number > 0");
-    return v;
-  }
-
-  bool boolean(const toml::table& t, const std::string& key, const std::string& where) const {
-    const toml::node* n = t.get(key);
-    if (!n) return false;
-    if (!n->is_boolean()) fail(n, "key '" + key + "' in " + where + " must be true or false");
-    return n->value<bool>().value();
   }
 
   /// The engine layout keys of 2-D tables over (mu, roughness): transpose, min_mu, compat_shipped.
-  void engine_layout(const toml::table& t, TableSpec& s, const std::string& where) const {
-    const auto kinds = {TableKind::dfg, TableKind::energy, TableKind::g1, TableKind::sheen, TableKind::diffuse, TableKind::glass};
-    for (const char* key : {"transpose", "min_mu", "compat_shipped"}) only_for(t, key, kinds, s.kind, where);
-    s.transposed = boolean(t, "transpose", where);
-    s.compat_shipped = boolean(t, "compat_shipped", where);
-    if (const toml::node* n = t.get("min_mu")) {
+  void engine_layout(KeyReader& r, Job& s) const {
+    if (!s.kind->engine_layout) return;
+    s.transposed = r.boolean("transpose").value_or(false);
+    s.compat_shipped = r.boolean("compat_shipped").value_or(false);
+    if (const toml::node* n = r.node("min_mu")) {
       const double v = n->is_number() ? n->value<double>().value() : -1;
-      if (!(v >= 0 && v < 1)) fail(n, "key 'min_mu' in " + where + " must be a number in [0, 1)");
+      if (!(v >= 0 && v < 1)) r.fail("min_mu", r.key_in("min_mu") + " must be a number in [0, 1)");
       s.min_mu = v;
     }
     if (s.compat_shipped && s.grid != Grid::texel_center) {
-      fail(t.get("compat_shipped"), "key 'compat_shipped' in " + where + " reproduces Filament's texel-centre rows: it needs grid = \"texel-center\"");
+      r.fail("compat_shipped", r.key_in("compat_shipped") + " reproduces Filament's texel-centre rows: it needs grid = \"texel-center\"");
     }
   }
 
   /// The method keys: method, tolerance, and for method = mc the sampler and its points.
-  void method(const toml::table& t, TableSpec& s, const std::string& where) const {
-    s.method = static_cast<Method>(choice(t, "method", {"auto", "quadrature", "mc"}, 0, where));
-    s.tolerance = positive(t, "tolerance", where);
-    if (t.get("tolerance") && s.method != Method::automatic) {
-      fail(t.get("tolerance"), "key 'tolerance' in " + where + " applies only to method = \"auto\"");
+  void method(KeyReader& r, Job& s) const {
+    s.method = r.choice("method", method_names, Method::automatic);
+    s.tolerance = r.positive("tolerance").value_or(0);
+    if (r.has("tolerance") && s.method != Method::automatic) {
+      r.fail("tolerance", r.key_in("tolerance") + " applies only to method = \"auto\"");
     }
     // The rule of lookup_tolerance too: a tolerance no bake can meet is refused before baking,
     // naming the floor (here what the ladder's finest level measured on the default tables).
-    if (const double floor = reachable_tolerance(s.kind); t.get("tolerance") && s.tolerance < floor) {
-      fail(t.get("tolerance"), "key 'tolerance' in " + where + " is " + format_number(s.tolerance, 3) + ", below " +
-                                   format_number(floor, 2) + ", which the finest quadrature level (" +
-                                   quadrature_ladder().back().name + ") reaches for kind " + name(s.kind) +
-                                   ": no bake would meet it");
+    if (const double floor = reachable_tolerance(*s.kind); r.has("tolerance") && s.tolerance < floor) {
+      r.fail("tolerance", r.key_in("tolerance") + " is " + format_number(s.tolerance, 3) + ", below " + format_number(floor, 2) +
+                              ", which the finest quadrature level (" + name(Level::finest) + ") reaches for kind " +
+                              std::string(s.kind->name) + ": no bake would meet it");
     }
     for (const char* key : {"sampler", "points", "samples", "replicas", "seed", "arithmetic"}) {
-      if (t.get(key) && s.method != Method::mc) {
-        fail(t.get(key), "key '" + std::string(key) + "' in " + where + " applies only to method = \"mc\"");
-      }
+      if (r.has(key) && s.method != Method::mc) r.fail(key, r.key_in(key) + " applies only to method = \"mc\"");
     }
-    if (s.method != Method::mc) return;
+    if (s.method == Method::mc) monte_carlo(r, s);
+  }
+
+  /// The kinds with a Monte Carlo estimator, "dfg, energy, eavg and g1".
+  static std::string monte_carlo_kinds() {
+    std::vector<std::string> names;
+    for (const KindInfo* k : kinds()) {
+      if (k->monte_carlo) names.emplace_back(k->name);
+    }
+    return KeySource::all_of(names);
+  }
+
+  void monte_carlo(KeyReader& r, Job& s) const {
     McSettings& mc = s.mc;
-    if (s.kind != TableKind::dfg && s.kind != TableKind::energy && s.kind != TableKind::eavg && s.kind != TableKind::g1) {
-      fail(t.get("method"), "key 'method' in " + where + " is \"mc\": Monte Carlo serves kinds dfg, energy, eavg and g1; " +
-                                name(s.kind) + " is baked by quadrature (method = \"auto\" or \"quadrature\")");
+    if (!s.kind->monte_carlo) {
+      r.fail("method", r.key_in("method") + " is \"mc\": Monte Carlo serves kinds " + monte_carlo_kinds() + "; " +
+                           std::string(s.kind->name) + " is baked by quadrature (method = \"auto\" or \"quadrature\")");
     }
-    const bool lambda = s.kind == TableKind::g1;
+    const bool lambda = s.kind->mc_needs_back_facing_normals;
     // Default: spherical-cap VNDF sampling for GGX reflection, NDF sampling otherwise.
-    const size_t fallback = s.distribution == Distribution::charlie ? 1 : lambda || s.distribution != Distribution::ggx ? 2 : 4;
-    mc.sampler = static_cast<Sampler>(choice(t, "sampler", {"uniform", "cosine", "ndf", "vndf", "vndf-caps", "vndf-bounded"},
-                                             fallback, where));
+    const Sampler fallback = s.distribution == Distribution::charlie                  ? Sampler::cosine
+                             : lambda || s.distribution != Distribution::ggx ? Sampler::ndf
+                                                                             : Sampler::vndf_caps;
+    mc.sampler = r.choice("sampler", sampler_names, fallback);
     const bool visible = mc.sampler == Sampler::vndf || mc.sampler == Sampler::vndf_caps || mc.sampler == Sampler::vndf_bounded;
     if (visible && lambda) {
-      fail(t.get("sampler"), "key 'sampler' in " + where + " is '" + std::string(name(mc.sampler)) +
-                                 "', which samples visible normals: kind g1 integrates the back-facing "
-                                 "ones, use uniform, cosine or ndf");
+      r.fail("sampler", r.key_in("sampler") + " is '" + std::string(name(mc.sampler)) + "', which samples visible normals: kind " +
+                            std::string(s.kind->name) + " integrates the back-facing ones, use uniform, cosine or ndf");
     }
     if (visible && s.distribution != Distribution::ggx) {
-      fail(t.get("sampler"), "key 'sampler' in " + where + " is '" + std::string(name(mc.sampler)) +
-                                 "', which samples GGX's visible normals: it needs distribution = \"ggx\"");
+      r.fail("sampler", r.key_in("sampler") + " is '" + std::string(name(mc.sampler)) +
+                            "', which samples GGX's visible normals: it needs distribution = \"ggx\"");
     }
     if (mc.sampler == Sampler::ndf && s.distribution == Distribution::charlie) {
-      fail(t.get("sampler"), "key 'sampler' in " + where + " is 'ndf': the Charlie NDF has no sampler here, use uniform or cosine");
+      r.fail("sampler", r.key_in("sampler") + " is 'ndf': the Charlie NDF has no sampler here, use uniform or cosine");
     }
-    mc.points = static_cast<PointSet>(choice(t, "points", {"hammersley", "sobol", "prng"}, 1, where));
-    mc.replicas = static_cast<int>(integer(t, "replicas", 2, 64, 8, where));
-    mc.samples = static_cast<int>(integer(t, "samples", mc.replicas, 1 << 24, 1024, where));
+    mc.points = r.choice("points", point_set_names, PointSet::sobol);
+    mc.replicas = static_cast<int>(r.integer("replicas", 2, 64).value_or(8));
+    mc.samples = static_cast<int>(r.integer("samples", mc.replicas, 1 << 24).value_or(1024));
     if (mc.samples % mc.replicas != 0) {
-      fail(t.get("samples"), "key 'samples' in " + where + " is " + std::to_string(mc.samples) +
-                                 ", not a multiple of replicas = " + std::to_string(mc.replicas));
+      r.fail("samples", r.key_in("samples") + " is " + std::to_string(mc.samples) + ", not a multiple of replicas = " +
+                            std::to_string(mc.replicas));
     }
-    mc.seed = static_cast<uint64_t>(integer(t, "seed", 0, INT64_MAX, 1, where));
-    mc.single_precision = choice(t, "arithmetic", {"double", "float"}, 0, where) == 1;
+    mc.seed = static_cast<uint64_t>(r.integer("seed", 0, INT64_MAX).value_or(1));
+    mc.single_precision = r.choice("arithmetic", arithmetic_names, false);
   }
 
-  static int dimensions(TableKind k) {
-    switch (k) {
-      case TableKind::eavg:
-      case TableKind::favg: return 1;
-      case TableKind::glass: return 3;
-      default: return 2;
+  /// The NDF: one of those the kind takes, its first by default.
+  void distribution(KeyReader& r, Job& s) const {
+    const std::span<const Distribution> allowed = s.kind->distributions;
+    s.distribution = r.choice("distribution", distribution_names, allowed.front());
+    if (std::find(allowed.begin(), allowed.end(), s.distribution) != allowed.end()) return;
+    if (allowed.size() == 1) {
+      r.fail("distribution", r.key_in("distribution") + " is '" + std::string(name(s.distribution)) + "': kind " +
+                                 std::string(s.kind->name) + " uses the " + (allowed.front() == Distribution::charlie ? "Charlie" : std::string(name(allowed.front()))) +
+                                 " NDF (distribution = \"" + std::string(name(allowed.front())) + "\")");
     }
-  }
-
-  /// The NDF: ggx or beckmann for reflection and glass; charlie for sheen (its only one) and g1.
-  Distribution distribution(const toml::table& t, TableKind k, const std::string& where) const {
-    const bool charlie_ok = k == TableKind::g1 || k == TableKind::sheen;
-    const size_t fallback = k == TableKind::sheen ? 2 : 0;
-    const auto d = static_cast<Distribution>(choice(t, "distribution", {"ggx", "beckmann", "charlie"}, fallback, where));
-    if (d == Distribution::charlie && !charlie_ok) {
-      fail(t.get("distribution"), "key 'distribution' in " + where + " is 'charlie', a sheen NDF: it serves kinds sheen and g1");
+    std::vector<std::string> takers;
+    for (const KindInfo* k : kinds()) {
+      if (std::count(k->distributions.begin(), k->distributions.end(), s.distribution)) takers.emplace_back(k->name);
     }
-    if (k == TableKind::sheen && d != Distribution::charlie) {
-      fail(t.get("distribution"), "key 'distribution' in " + where + " is '" + std::string(name(d)) +
-                                      "': kind sheen uses the Charlie NDF (distribution = \"charlie\")");
-    }
-    return d;
-  }
-
-  /// Fails if `key` is present but the table's kind is not one of `kinds`.
-  void only_for(const toml::table& t, const char* key, std::initializer_list<TableKind> kinds, TableKind k,
-                const std::string& where) const {
-    if (!t.get(key) || std::find(kinds.begin(), kinds.end(), k) != kinds.end()) return;
-    std::string list;
-    for (TableKind x : kinds) list += (list.empty() ? "" : ", ") + name(x);
-    fail(t.get(key), "key '" + std::string(key) + "' in " + where + " applies only to kind " + list);
-  }
-
-  /// The IOR range [lo, hi]: numbers with 0 < lo < hi (lo >= 1 for glass, whose side key chooses
-  /// the direction, and for the f0-sqrt mapping).
-  void ior_range(const toml::table& t, TableSpec& s, const std::string& where) const {
-    const toml::node* n = t.get("ior");
-    const bool glass = s.kind == TableKind::glass || s.kind == TableKind::glass_eavg;
-    if (!n) {
-      if (s.kind == TableKind::favg && s.fresnel == FresnelModel::dielectric) s.ior.lo = 1.0 / 3, s.ior.hi = 3;
-      return;
-    }
-    const toml::array* a = n->as_array();
-    const std::string form = "key 'ior' in " + where + " must be [lo, hi], two finite numbers with 0 < lo < hi" +
-                             (s.ior.mapping == Mapping::f0_sqrt ? " (hi = inf with ior_clamp)" : "");
-    if (!a || a->size() != 2 || !a->at(0).is_number() || !a->at(1).is_number()) fail(n, form);
-    const double lo = a->at(0).value<double>().value(), hi = a->at(1).value<double>().value();
-    // f0-sqrt covers [1, inf) in x in [0, 1] (Cycles): an infinite end needs the clamp below 1.
-    const bool open_end = s.ior.mapping == Mapping::f0_sqrt && std::isinf(hi) && hi > 0 && s.ior.max_x < 1;
-    if (!std::isfinite(lo) || !(std::isfinite(hi) || open_end) || !(lo > 0) || !(lo < hi)) fail(n, form);
-    if ((glass || s.ior.mapping == Mapping::f0_sqrt) && lo < 1) {
-      fail(n, "key 'ior' in " + where + " starts at " + format_number(lo) +
-                  (glass ? ": glass IORs are >= 1 (side = \"leave\" gives eta = 1 / IOR)" : ": the f0-sqrt mapping needs IOR >= 1"));
-    }
-    s.ior.lo = lo, s.ior.hi = hi;
-  }
-
-  /// ior_clamp = [lo, hi]: the IOR coordinate x clamped to [lo, hi] within [0, 1] (Cycles: [1e-4, 0.99]).
-  void ior_clamp(const toml::table& t, TableSpec& s, const std::string& where) const {
-    const toml::node* n = t.get("ior_clamp");
-    if (!n) return;
-    const toml::array* a = n->as_array();
-    const std::string form = "key 'ior_clamp' in " + where + " must be [lo, hi], two numbers with 0 <= lo < hi <= 1";
-    if (!a || a->size() != 2 || !a->at(0).is_number() || !a->at(1).is_number()) fail(n, form);
-    const double lo = a->at(0).value<double>().value(), hi = a->at(1).value<double>().value();
-    if (!(lo >= 0 && lo < hi && hi <= 1)) fail(n, form);
-    s.ior.min_x = lo, s.ior.max_x = hi;
-  }
-
-  /// The glass keys of refraction: transmission_masking (the old name "uncorrelated" is refused:
-  /// it said G1(i) G1(o) while the form was pbrt's) and smooth_refraction_within.
-  void transmission(const toml::table& t, TableSpec& s, const std::string& where) const {
-    if (const toml::node* n = t.get("transmission_masking"); n && n->value<std::string>() == "uncorrelated") {
-      fail(n, "key 'transmission_masking' in " + where + " is 'uncorrelated', a name no longer used (it computed "
-              "1 / (1 + Lambda_i + Lambda_o)): expected " + one_of(transmission_masking_names()) +
-              " (\"pbrt-cycles\" is that form, \"separable\" is G1(i) G1(o))");
-    }
-    s.transmission = static_cast<TransmissionMasking>(choice(t, "transmission_masking", transmission_masking_names(), 0, where));
-    if (const toml::node* n = t.get("smooth_refraction_within")) {
-      const double v = n->is_number() ? n->value<double>().value() : -1;
-      if (!(v >= 0 && v < 1)) fail(n, "key 'smooth_refraction_within' in " + where + " must be a number in [0, 1) (Cycles: 1e-4)");
-      s.smooth_refraction_within = v;
-    }
-  }
-
-  /// The keys of the kinds beyond dfg, energy, eavg and g1.
-  void kind_options(const toml::table& t, TableSpec& s, const std::string& where) const {
-    const TableKind k = s.kind;
-    only_for(t, "visibility", {TableKind::sheen}, k, where);
-    only_for(t, "fresnel", {TableKind::favg}, k, where);
-    only_for(t, "ior", {TableKind::favg, TableKind::glass, TableKind::glass_eavg}, k, where);
-    only_for(t, "ior_mapping", {TableKind::favg, TableKind::glass, TableKind::glass_eavg}, k, where);
-    only_for(t, "ior_clamp", {TableKind::favg, TableKind::glass, TableKind::glass_eavg}, k, where);
-    only_for(t, "transmission_masking", {TableKind::glass, TableKind::glass_eavg}, k, where);
-    only_for(t, "side", {TableKind::glass, TableKind::glass_eavg}, k, where);
-    only_for(t, "smooth_refraction_within", {TableKind::glass, TableKind::glass_eavg}, k, where);
-    s.visibility = static_cast<SheenVisibility>(choice(t, "visibility", {"gltf-fit", "smith", "ashikhmin"}, 0, where));
-    s.fresnel = static_cast<FresnelModel>(choice(t, "fresnel", {"dielectric", "schlick"}, 0, where));
-    transmission(t, s, where);
-    s.side = static_cast<GlassSide>(choice(t, "side", {"enter", "leave"}, 0, where));
-    s.ior.grid = s.grid;
-    s.ior.mapping = choice(t, "ior_mapping", {"linear", "f0-sqrt"}, 0, where) == 0 ? Mapping::linear : Mapping::f0_sqrt;
-    if (k == TableKind::favg && s.fresnel == FresnelModel::schlick) {
-      if (t.get("ior") || t.get("ior_mapping")) {
-        fail(t.get("ior") ? t.get("ior") : t.get("ior_mapping"),
-             "key '" + std::string(t.get("ior") ? "ior" : "ior_mapping") + "' in " + where +
-                 ": fresnel = \"schlick\" tabulates over F0 in [0, 1], not over an IOR");
-      }
-      s.ior = Axis{"F0", "F0", Mapping::linear, s.grid, 0};
-    }
-    ior_clamp(t, s, where);
-    ior_range(t, s, where);
-    if (k == TableKind::favg) s.ior.size = s.size[0];
-    if (k == TableKind::glass) s.ior.size = s.size[2];
-    if (k == TableKind::glass_eavg) s.ior.size = s.size[1];
+    r.fail("distribution", r.key_in("distribution") + " is '" + std::string(name(s.distribution)) + "', a sheen NDF: it serves kinds " +
+                               one_of(takers));
   }
 
   /// ktx2_format: the Vulkan format of the KTX2 file, for engines that upload only some formats
   /// (RGBA, say); components past the table's channels hold 0. It must hold every channel, agree
   /// with a precision key, and come with formats listing "ktx2".
-  void ktx2_format(const toml::table& t, TableSpec& s, int channels, const std::string& where) const {
-    const toml::node* n = t.get("ktx2_format");
-    if (!n) return;
+  void ktx2_format(KeyReader& r, TableOutput& s, bool& auto_precision, int channels) const {
+    const std::optional<std::string> v = r.text("ktx2_format");
+    if (!v) return;
     const std::vector<Ktx2Format> known = ktx2_formats();
     std::vector<std::string> names;
     for (const Ktx2Format& f : known) names.push_back(f.name);
-    const Ktx2Format& format = known[choice(t, "ktx2_format", names, 0, where)];
-    const int components = format.components;
-    const Precision precision = format.precision;
-    const std::string key = "key 'ktx2_format' in " + where + " is " + format.name;
-    if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) fail(n, key + ", but 'formats' does not list \"ktx2\"");
-    if (components < channels) {
-      fail(n, key + ": it holds " + std::to_string(components) + " channel" + (components > 1 ? "s" : "") + ", the table has " +
-                  std::to_string(channels));
+    const auto it = std::find(names.begin(), names.end(), *v);
+    if (it == names.end()) r.fail("ktx2_format", r.key_in("ktx2_format") + " is '" + *v + "', expected " + one_of(names));
+    const Ktx2Format& format = known[it - names.begin()];
+    const std::string key = r.key_in("ktx2_format") + " is " + format.name;
+    if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) r.fail("ktx2_format", key + ", but 'formats' does not list \"ktx2\"");
+    if (format.components < channels) {
+      r.fail("ktx2_format", key + ": it holds " + std::to_string(format.components) + " channel" + (format.components > 1 ? "s" : "") +
+                                ", the table has " + std::to_string(channels));
     }
-    if (t.get("precision") && s.precision != precision) {
-      fail(n, key + ": its components are " + (precision == Precision::half ? "16" : "32") + "-bit floats, but precision = \"" +
-                  name(s.precision) + "\"");
+    if (r.has("precision") && s.precision != format.precision) {
+      r.fail("ktx2_format", key + ": its components are " + (format.precision == Precision::half ? "16" : "32") +
+                                "-bit floats, but precision = \"" + name(s.precision) + "\"");
     }
-    s.precision = precision, s.auto_precision = false, s.ktx2_components = components;
+    s.precision = format.precision, auto_precision = false, s.ktx2_components = format.components;
   }
 
-  std::vector<int> size(const toml::table& t, const std::string& where, int dims) const {
-    const toml::node* n = t.get("size");
-    if (!n) fail(&t, where + " needs a key 'size'");
+  std::vector<int> size(KeyReader& r, int dims) const {
+    const toml::node* n = r.node("size");
+    if (!n) r.fail_entry(r.where() + " needs a key 'size'");
     const toml::array* a = n->as_array();
     const std::string shape = dims == 1 ? "[n]" : dims == 2 ? "[x, y]" : "[x, y, z]";
-    const int64_t largest = dims == 3 ? max_size_3d : max_size;
-    if (!a || static_cast<int>(a->size()) != dims) {
-      fail(n, "key 'size' in " + where + " must be an array " + shape + " of integers or \"auto\"");
-    }
+    const int64_t largest = dims == 3 ? max_table_size_3d : max_table_size;
+    const std::string form = r.key_in("size") + " must be an array " + shape + " of integers or \"auto\"";
+    if (!a || static_cast<int>(a->size()) != dims) r.fail("size", form);
     std::vector<int> out;
     for (const toml::node& e : *a) {
-      if (!e.is_integer()) fail(n, "key 'size' in " + where + " must be an array " + shape + " of integers or \"auto\"");
+      if (!e.is_integer()) r.fail("size", form);
       const int64_t v = e.value<int64_t>().value();
-      if (v < min_size || v > largest) {
-        fail(n, "key 'size' in " + where + " has " + std::to_string(v) + ", outside [" +
-                    std::to_string(min_size) + ", " + std::to_string(largest) + "]" + (dims == 3 ? " for a 3-D table" : ""));
+      if (v < min_table_size || v > largest) {
+        r.fail("size", r.key_in("size") + " has " + std::to_string(v) + ", outside [" + std::to_string(min_table_size) + ", " +
+                           std::to_string(largest) + "]" + (dims == 3 ? " for a 3-D table" : ""));
       }
       out.push_back(static_cast<int>(v));
     }
     return out;
   }
 
-  std::vector<Format> formats(const toml::table& t, const std::string& where) const {
-    const toml::node* n = t.get("formats");
+  /// size = "auto": the smallest power of two whose bilinear lookups meet lookup_tolerance.
+  void auto_size(KeyReader& r, Job& s) const {
+    const std::string form = r.key_in("size") + ": size = \"auto\" serves kinds ";
+    if (!s.kind->auto_size) {
+      std::vector<std::string> takers;
+      for (const KindInfo* k : kinds()) {
+        if (k->auto_size) takers.emplace_back(k->name);
+      }
+      r.fail("size", form + one_of(takers) + ", not " + std::string(s.kind->name));
+    }
+    if (r.text("size") != "auto") r.fail("size", r.key_in("size") + " must be an array [x, y] of integers or \"auto\"");
+    s.size.assign(s.kind->dimensions, 0);
+    s.auto_precision = !r.has("precision");
+    s.lookup_tolerance = r.positive("lookup_tolerance").value_or(s.lookup_tolerance);
+    s.lookup_min_nov = r.positive("lookup_min_nov").value_or(s.lookup_min_nov);
+    // Below 2e-5 only tables over 2048 a side would do, and the search would bake a reference
+    // four times finer still (16385^2: 8 GiB and minutes): a size is the better way to ask.
+    if (s.lookup_tolerance < min_lookup_tolerance) {
+      r.fail("lookup_tolerance", r.key_in("lookup_tolerance") + " is " + format_number(s.lookup_tolerance, 3) + ", below " +
+                                     format_number(min_lookup_tolerance) + ", which tables of 2048 texels a side meet: give size = [N, N] instead");
+    }
+    if (s.lookup_min_nov >= 1) {
+      r.fail("lookup_min_nov", r.key_in("lookup_min_nov") + " must be a NoV below 1 (it excludes NoV < lookup_min_nov)");
+    }
+  }
+
+  std::vector<Format> formats(KeyReader& r) const {
+    const toml::node* n = r.node("formats");
     if (!n) return {Format::exr};
     const toml::array* a = n->as_array();
-    if (!a || a->empty()) fail(n, "key 'formats' in " + where + " must be a non-empty array of strings");
-    const std::vector<std::string> known{"exr", "ktx2", "header", "inc", "png", "png16"};
+    if (!a || a->empty()) r.fail("formats", r.key_in("formats") + " must be a non-empty array of strings");
     std::vector<Format> out;
     for (const toml::node& e : *a) {
       const std::string v = e.is_string() ? e.value<std::string>().value() : "";
-      const auto it = std::find(known.begin(), known.end(), v);
-      if (it == known.end()) {
-        fail(n, "key 'formats' in " + where + " lists " + (e.is_string() ? "'" + v + "'" : "a non-string") +
-                    ", expected " + one_of(known));
+      const std::optional<Format> f = format_names.parse(v);
+      if (!f) {
+        r.fail("formats", r.key_in("formats") + " lists " + (e.is_string() ? "'" + v + "'" : "a non-string") + ", expected " +
+                              one_of(format_names.names()));
       }
-      const Format f = static_cast<Format>(it - known.begin());
-      if (std::find(out.begin(), out.end(), f) != out.end()) fail(n, "key 'formats' in " + where + " lists '" + v + "' twice");
-      out.push_back(f);
+      if (std::count(out.begin(), out.end(), *f)) r.fail("formats", r.key_in("formats") + " lists '" + v + "' twice");
+      out.push_back(*f);
     }
     return out;
   }
 
-  static std::vector<std::string> kind_names() {
-    return {"dfg", "energy", "eavg", "g1", "sheen", "diffuse", "favg", "glass", "glass_eavg"};
-  }
-
-  /// The keys of one kind's table (a [[table]] entry or a merged [[table.channel]] source).
-  static std::set<std::string> table_keys() {
-    return {"name", "kind", "size", "distribution", "masking", "roughness_axis", "grid",
-            "layout", "precision", "formats", "method", "tolerance", "sampler", "points", "lookup_tolerance", "lookup_min_nov",
-            "samples", "replicas", "seed", "arithmetic", "visibility", "fresnel", "ior", "ior_mapping",
-            "transmission_masking", "side", "smooth_refraction_within", "transpose", "min_mu", "compat_shipped", "ior_clamp", "ktx2_format"};
-  }
-
-  /// Keys of a multi-channel table that set its shared axes and storage: table-level only.
-  static std::set<std::string> shared_keys() {
-    return {"size", "grid", "roughness_axis", "precision", "ior", "ior_mapping", "ior_clamp", "transpose", "min_mu", "compat_shipped",
-            "ktx2_format"};
-  }
-
-  TableSpec table(const toml::table& t, int index, const std::string& label = "") const {
-    std::string where = label.empty() ? "table #" + std::to_string(index + 1) : label;
-    check_keys(t, table_keys(), where);
-    TableSpec s;
-    if (!t.get("name")) fail(&t, where + " needs a key 'name'");
-    s.name = string(t, "name", "", where);
-    if (s.name.empty() || s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") !=
-                              std::string::npos || s.name[0] == '.') {
-      fail(t.get("name"), "key 'name' in " + where + " must be a file stem of letters, digits, '_', '-' or '.', not starting with '.'");
+  /// The stem every file of the table is named by.
+  std::string table_name(KeyReader& r) const {
+    if (!r.has("name")) r.fail_entry(r.where() + " needs a key 'name'");
+    const std::string name = r.text("name").value();
+    if (name.empty() || name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") != std::string::npos ||
+        name[0] == '.') {
+      r.fail("name", r.key_in("name") + " must be a file stem of letters, digits, '_', '-' or '.', not starting with '.'");
     }
-    if (label.empty()) where = "table '" + s.name + "'";
-    if (!t.get("kind")) fail(&t, where + " needs a key 'kind'");
-    s.kind = static_cast<TableKind>(choice(t, "kind", kind_names(), 0, where));
-    const int dims = dimensions(s.kind);
-    const toml::node* size_node = t.get("size");
+    return name;
+  }
+
+  const KindInfo& kind(KeyReader& r) const {
+    if (!r.has("kind")) r.fail_entry(r.where() + " needs a key 'kind'");
+    const std::string k = r.text("kind").value();
+    const KindInfo* info = find_kind(k);
+    if (!info) r.fail("kind", r.key_in("kind") + " is '" + k + "', expected " + one_of(kind_names()));
+    return *info;
+  }
+
+  Job table(const toml::table& t, int index, const std::string& label = "") const {
+    check_keys(t, known_keys(), label.empty() ? "table #" + std::to_string(index + 1) : label);
+    KeyReader r = keys(t, label.empty() ? "table #" + std::to_string(index + 1) : label);
+    Job s;
+    s.name = table_name(r);
+    if (label.empty()) r.set_where("table '" + s.name + "'");
+    s.kind = &kind(r);
+    const int dims = s.kind->dimensions;
+    const toml::node* size_node = r.node("size");
     s.auto_size = size_node && size_node->is_string();
-    if (s.auto_size && !(s.kind == TableKind::dfg || s.kind == TableKind::energy || s.kind == TableKind::g1)) {
-      fail(size_node, "key 'size' in " + where + ": size = \"auto\" serves kinds dfg, energy and g1, not " + name(s.kind));
-    }
     if (s.auto_size) {
-      if (size_node->value<std::string>().value() != "auto") {
-        fail(size_node, "key 'size' in " + where + " must be an array " + (dims == 1 ? "[n]" : dims == 2 ? "[x, y]" : "[x, y, z]") +
-                            " of integers or \"auto\"");
-      }
-      s.size.assign(dims, 0);
-      s.auto_precision = !t.get("precision");
-      if (t.get("lookup_tolerance")) s.lookup_tolerance = positive(t, "lookup_tolerance", where);
-      if (t.get("lookup_min_nov")) s.lookup_min_nov = positive(t, "lookup_min_nov", where);
-      // Below 2e-5 only tables over 2048 a side would do, and the search would bake a reference
-      // four times finer still (16385^2: 8 GiB and minutes): a size is the better way to ask.
-      if (s.lookup_tolerance < min_lookup_tolerance) {
-        fail(t.get("lookup_tolerance"), "key 'lookup_tolerance' in " + where + " is " + format_number(s.lookup_tolerance, 3) +
-                                            ", below " + format_number(min_lookup_tolerance) +
-                                            ", which tables of 2048 texels a side meet: give size = [N, N] instead");
-      }
-      if (s.lookup_min_nov >= 1) {
-        fail(t.get("lookup_min_nov"), "key 'lookup_min_nov' in " + where + " must be a NoV below 1 (it excludes NoV < lookup_min_nov)");
-      }
+      auto_size(r, s);
     } else {
-      s.size = size(t, where, dims);
+      s.size = size(r, dims);
       for (const char* key : {"lookup_tolerance", "lookup_min_nov"}) {
-        if (t.get(key)) fail(t.get(key), "key '" + std::string(key) + "' in " + where + " applies only to size = \"auto\"");
+        if (r.has(key)) r.fail(key, r.key_in(key) + " applies only to size = \"auto\"");
       }
     }
-    s.distribution = distribution(t, s.kind, where);
-    s.masking = static_cast<Masking>(
-        choice(t, "masking", {"height-correlated", "separable", "schlick-k"}, 0, where));
-    s.roughness = choice(t, "roughness_axis", {"perceptual", "alpha"}, 0, where) == 0 ? Mapping::squared
-                                                                                   : Mapping::linear;
-    s.grid = choice(t, "grid", {"texel-center", "node"}, 0, where) == 0 ? Grid::texel_center : Grid::node;
-    if (t.get("layout") && s.kind != TableKind::dfg) {
-      fail(t.get("layout"), "key 'layout' in " + where + " applies only to kind dfg");
-    }
-    s.layout = static_cast<DfgLayout>(choice(t, "layout", {"scale-bias", "filament"}, 0, where));
-    s.precision = static_cast<Precision>(choice(t, "precision", {"half", "float"}, 1, where));
-    s.formats = formats(t, where);
+    distribution(r, s);
+    s.masking = r.choice("masking", masking_names, Masking::height_correlated);
+    s.roughness = r.choice("roughness_axis", roughness_axis_names, Mapping::squared);
+    s.grid = r.choice("grid", grid_names, Grid::texel_center);
+    s.precision = r.choice("precision", precision_names, Precision::float32);
+    s.formats = formats(r);
     if (dims == 3 && std::count(s.formats.begin(), s.formats.end(), Format::png16)) {
-      fail(t.get("formats"), "key 'formats' in " + where + " lists 'png16': a data PNG holds 1-D and 2-D tables");
+      r.fail("formats", r.key_in("formats") + " lists 'png16': a data PNG holds 1-D and 2-D tables");
     }
-    kind_options(t, s, where);
-    engine_layout(t, s, where);
-    method(t, s, where);
-    ktx2_format(t, s, static_cast<int>(kind_channels(s).size()), where);
+    s.kind->read_options(r, s);
+    engine_layout(r, s);
+    method(r, s);
+    ktx2_format(r, s, s.auto_precision, static_cast<int>(s.kind->channels(s).size()));
+    refuse_unread(r);
     std::ostringstream entry;
     entry << toml::toml_formatter(t, toml::format_flags::none);
     s.recipe_entry = entry.str();
@@ -561,98 +478,83 @@ class Reader {
     for (const auto& [key, node] : m) origin_[&node] = c.get(key.str()) ? c.get(key.str()) : t.get(key.str());
   }
 
-  /// The source of one channel: its kind's spec, the channel it takes and the name it gets.
-  TableSpec channel_source(const toml::table& t, const toml::table& c, const std::string& table_name, int number) const {
+  /// The source of one channel: its kind's job, the channel it takes and the name it gets.
+  ChannelSource channel_source(const toml::table& t, const toml::table& c, const std::string& table_name, int number) const {
     std::string where = "channel #" + std::to_string(number) + " of table '" + table_name + "'";
     for (const auto& [key, node] : c) {
-      if (shared_keys().count(std::string(key.str()))) {
+      if (shared_keys().count(key.str())) {
         fail(&node, "key '" + std::string(key.str()) + "' in " + where + " belongs to the table: all its channels share one set of axes");
       }
     }
-    std::set<std::string> keys = table_keys();
+    std::set<std::string, std::less<>> keys = known_keys();
     for (const std::string& k : shared_keys()) keys.erase(k);
     for (const char* k : {"formats", "lookup_tolerance", "lookup_min_nov"}) keys.erase(k);
     keys.insert("channel");
     check_keys(c, keys, where);
-    if (!c.get("kind")) fail(&c, where + " needs a key 'kind'");
-    if (!c.get("channel")) fail(&c, where + " needs a key 'channel' (the channel of its kind)");
-    const std::string channel = string(c, "channel", "", where);
-    const std::string as = string(c, "name", channel, where);
+    KeyReader r = this->keys(c, where);
+    if (!r.has("kind")) r.fail_entry(where + " needs a key 'kind'");
+    if (!r.has("channel")) r.fail_entry(where + " needs a key 'channel' (the channel of its kind)");
+    const std::string channel = r.text("channel").value();
+    const std::string as = r.text("name").value_or(channel);
     toml::table m = merged(t, c);
     m.insert_or_assign("name", table_name + "." + as);
     remember_origins(m, t, c);
-    TableSpec s = table(m, number - 1, where);
+    ChannelSource source{table(m, number - 1, where), channel, as};
     origin_.clear();
-    const std::vector<std::string> names = kind_channels(s);
+    const std::vector<std::string> names = source.job.kind->channels(source.job);
     if (std::find(names.begin(), names.end(), channel) == names.end()) {
-      fail(c.get("channel"), "key 'channel' in " + where + " is '" + channel + "', but kind " + name(s.kind) + " has channels " + one_of(names));
+      r.fail("channel", r.key_in("channel") + " is '" + channel + "', but kind " + std::string(source.job.kind->name) + " has channels " +
+                            one_of(names));
     }
     if (as.empty() || as.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
-      fail(c.get("name"), "key 'name' in " + where + " must be a channel name of letters, digits and '_'");
+      r.fail("name", r.key_in("name") + " must be a channel name of letters, digits and '_'");
     }
-    s.source_channel = channel;
-    s.channel_name = as;
-    return s;
-  }
-
-  /// What the axes of a kind stand for: channels of one table must agree.
-  static std::string axes_of(TableKind k) {
-    switch (k) {
-      case TableKind::eavg: return "a 1-D table over roughness";
-      case TableKind::favg: return "a 1-D table over IOR or F0";
-      case TableKind::glass: return "a 3-D table over (NoV, roughness, IOR)";
-      case TableKind::glass_eavg: return "a 2-D table over (roughness, IOR)";
-      default: return "a 2-D table over (NoV, roughness)";
-    }
+    return source;
   }
 
   /// A [[table]] with [[table.channel]] entries: one texture holding channels of several kinds.
-  TableSpec combined(const toml::table& t, int index) const {
-    std::string where = "table #" + std::to_string(index + 1);
-    if (!t.get("name")) fail(&t, where + " needs a key 'name'");
-    const std::string table_name = string(t, "name", "", where);
-    where = "table '" + table_name + "'";
-    if (t.get("kind")) fail(t.get("kind"), "key 'kind' in " + where + ": a table with [[table.channel]] entries takes its kinds from them");
-    const toml::array* list = t.get("channel")->as_array();
-    if (!list || !list->is_array_of_tables() || list->empty()) fail(t.get("channel"), "'channel' in " + where + " must be [[table.channel]] entries");
+  CombinedJob combined(const toml::table& t, int index) const {
+    KeyReader r = keys(t, "table #" + std::to_string(index + 1));
+    CombinedJob s;
+    if (!r.has("name")) r.fail_entry(r.where() + " needs a key 'name'");
+    s.name = r.text("name").value();
+    r.set_where("table '" + s.name + "'");
+    if (r.has("kind")) r.fail("kind", r.key_in("kind") + ": a table with [[table.channel]] entries takes its kinds from them");
+    const toml::array* list = r.node("channel")->as_array();
+    if (!list || !list->is_array_of_tables() || list->empty()) r.fail("channel", "'channel' in " + r.where() + " must be [[table.channel]] entries");
     if (list->size() > static_cast<size_t>(max_combined_channels)) {
-      fail(list->at(max_combined_channels).as_table(), where + " has " + std::to_string(list->size()) + " channels; a texel holds at most " +
+      fail(list->at(max_combined_channels).as_table(), r.where() + " has " + std::to_string(list->size()) + " channels; a texel holds at most " +
                                                            std::to_string(max_combined_channels));
     }
-    TableSpec s;
-    std::set<std::string> names;
     for (size_t i = 0; i < list->size(); ++i) {
       const toml::table& c = *list->at(i).as_table();
-      const std::string label = "channel #" + std::to_string(i + 1) + " of " + where;
-      const auto kind = static_cast<TableKind>(choice(c, "kind", kind_names(), 0, label));
-      if (i > 0 && c.get("kind") && axes_of(kind) != axes_of(s.sources.front().kind)) {
-        fail(c.get("kind"), label + " (kind " + name(kind) + ") is " + axes_of(kind) + ", channel '" + s.sources.front().channel_name +
-                                "' (kind " + name(s.sources.front().kind) + ") is " + axes_of(s.sources.front().kind) +
+      const std::string label = "channel #" + std::to_string(i + 1) + " of " + r.where();
+      const KindInfo* kind = c.get("kind") && c.get("kind")->is_string() ? find_kind(c.get("kind")->value<std::string>().value()) : nullptr;
+      if (i > 0 && kind && kind->axes_text != s.channels.front().job.kind->axes_text) {
+        const ChannelSource& first = s.channels.front();
+        fail(c.get("kind"), label + " (kind " + std::string(kind->name) + ") is " + std::string(kind->axes_text) + ", channel '" + first.as +
+                                "' (kind " + std::string(first.job.kind->name) + ") is " + std::string(first.job.kind->axes_text) +
                                 ": the channels of a table share its axes");
       }
-      TableSpec source = channel_source(t, c, table_name, static_cast<int>(i + 1));
+      ChannelSource source = channel_source(t, c, s.name, static_cast<int>(i + 1));
       const toml::node* at = c.get("name") ? c.get("name") : c.get("channel");
-      if (!names.insert(source.channel_name).second) {
-        fail(at, where + " has two channels named '" + source.channel_name + "': give one a key 'name'");
+      for (const ChannelSource& other : s.channels) {
+        if (other.as == source.as) fail(at, r.where() + " has two channels named '" + source.as + "': give one a key 'name'");
       }
-      if (source.auto_size) fail(t.get("size"), "key 'size' in " + where + ": size = \"auto\" serves single-kind tables");
-      s.sources.push_back(std::move(source));
+      if (source.job.auto_size) r.fail("size", r.key_in("size") + ": size = \"auto\" serves single-kind tables");
+      s.channels.push_back(std::move(source));
     }
-    const TableSpec& first = s.sources.front();
-    s.name = table_name;
-    s.kind = first.kind;
-    s.size = first.size;
-    s.grid = first.grid, s.roughness = first.roughness, s.precision = first.precision, s.method = first.method;
-    s.tolerance = first.tolerance, s.ior = first.ior, s.transposed = first.transposed, s.min_mu = first.min_mu;
-    s.compat_shipped = first.compat_shipped;
-    s.formats = formats(t, where);
-    if (s.sources.size() == 4 && std::count(s.formats.begin(), s.formats.end(), Format::png)) {
-      fail(t.get("formats"), "key 'formats' in " + where + " lists 'png': a preview shows at most 3 channels, the table has 4");
+    const Job& first = s.channels.front().job;
+    s.precision = first.precision;
+    s.formats = formats(r);
+    if (s.channels.size() == 4 && std::count(s.formats.begin(), s.formats.end(), Format::png)) {
+      r.fail("formats", r.key_in("formats") + " lists 'png': a preview shows at most 3 channels, the table has 4");
     }
     if (first.size.size() == 3 && std::count(s.formats.begin(), s.formats.end(), Format::png16)) {
-      fail(t.get("formats"), "key 'formats' in " + where + " lists 'png16': a data PNG holds 1-D and 2-D tables");
+      r.fail("formats", r.key_in("formats") + " lists 'png16': a data PNG holds 1-D and 2-D tables");
     }
-    ktx2_format(t, s, static_cast<int>(s.sources.size()), where);
+    bool auto_precision = false;
+    ktx2_format(r, s, auto_precision, static_cast<int>(s.channels.size()));
     std::ostringstream entry;
     entry << toml::toml_formatter(t, toml::format_flags::none);
     s.recipe_entry = entry.str();
@@ -660,15 +562,16 @@ class Reader {
   }
 
   Recipe recipe(const toml::table& root) const {
-    check_keys(root, {"output", "table"}, "the recipe");
+    check_keys(root, std::set<std::string>{"output", "table"}, "the recipe");
     Recipe r;
     r.path = path_;
     if (const toml::node* out = root.get("output")) {
       const toml::table* o = out->as_table();
       if (!o) fail(out, "'output' must be a table");
-      check_keys(*o, {"dir"}, "[output]");
-      r.output_dir = string(*o, "dir", "out", "[output]");
-      if (r.output_dir.empty()) fail(o->get("dir"), "key 'dir' in [output] must not be empty");
+      check_keys(*o, std::set<std::string>{"dir"}, "[output]");
+      KeyReader keys = this->keys(*o, "[output]");
+      r.output_dir = keys.text("dir").value_or("out");
+      if (r.output_dir.empty()) keys.fail("dir", "key 'dir' in [output] must not be empty");
     }
     const toml::node* tables = root.get("table");
     if (!tables) fail(nullptr, "the recipe has no [[table]] entries");
@@ -677,9 +580,10 @@ class Reader {
     std::set<std::string> names;
     for (size_t i = 0; i < a->size(); ++i) {
       const toml::table& entry = *a->at(i).as_table();
-      TableSpec s = entry.get("channel") ? combined(entry, static_cast<int>(i)) : table(entry, static_cast<int>(i));
-      if (!names.insert(s.name).second) fail(a->at(i).as_table()->get("name"), "table name '" + s.name + "' is used twice");
-      r.tables.push_back(std::move(s));
+      TableJob job = entry.get("channel") ? TableJob(combined(entry, static_cast<int>(i))) : TableJob(table(entry, static_cast<int>(i)));
+      const std::string& name = output_of(job).name;
+      if (!names.insert(name).second) fail(entry.get("name"), "table name '" + name + "' is used twice");
+      r.tables.push_back(std::move(job));
     }
     return r;
   }

@@ -85,20 +85,7 @@ std::string Axis::sampling_text() const {
   return s;
 }
 
-std::string name(Grid g) { return g == Grid::texel_center ? "texel-center" : "node"; }
-
-std::string name(Mapping m) {
-  switch (m) {
-    case Mapping::linear: return "linear";
-    case Mapping::squared: return "squared";
-    case Mapping::f0_sqrt: return "f0-sqrt";
-  }
-  return "?";
-}
-
-Mapping mapping_named(const std::string& s) {
-  return s == "squared" ? Mapping::squared : s == "f0-sqrt" ? Mapping::f0_sqrt : Mapping::linear;
-}
+Mapping mapping_named(const std::string& s) { return mapping_names.parse(s).value_or(Mapping::linear); }
 
 Axis mu_axis(int size, Grid grid) { return Axis{"NoV", "mu", Mapping::linear, grid, size}; }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -54,9 +55,11 @@ inline std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-/// An empty scratch directory path (removed if it exists; not created).
+/// An empty scratch directory path (removed if it exists; not created), named for this process:
+/// two suites on one machine (the plain and the sanitised build of scripts/setup, say) must not
+/// meet in one directory, where the output lock would refuse one of them.
 inline fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("brdfbake_cli_" + name);
+  const fs::path d = fs::temp_directory_path() / ("brdfbake_cli_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(d);
   return d;
 }

@@ -268,7 +268,7 @@ TEST_F(Robustness, AnUnreachableToleranceIsRefusedLikeAnUnreachableLookupToleran
   std::ofstream(dir() / "tiny.toml") << "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [8, 8]\ntolerance = 1e-300\n";
   const Outcome o = run_limited("exec " + binary() + " bake " + at("tiny.toml") + " -q -o " + at("tiny_out"), 30);
   expect_one_line_exit_2(o, "tiny.toml:5: key 'tolerance' in table 't' is 1e-300, below 1.5e-13, which the finest quadrature "
-                            "level (fine) reaches for kind dfg: no bake would meet it");
+                            "level (finest) reaches for kind dfg: no bake would meet it");
   EXPECT_FALSE(fs::exists(dir() / "tiny_out"));
   // At the floor it bakes.
   std::ofstream(dir() / "floor.toml") << "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [8, 8]\ntolerance = 1.5e-13\n";

@@ -23,6 +23,7 @@
 #include "brdfbake/io/ktx2.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
@@ -31,7 +32,8 @@ namespace fs = std::filesystem;
 
 /// A baked 16 x 8 DFG table (the real thing: axes, errors and self-description).
 Table dfg(int nx = 16, int ny = 8, Precision p = Precision::float32) {
-  TableSpec s;
+  Job s;
+  s.kind = &kind_named("dfg");
   s.name = "dfg";
   s.size = {nx, ny};
   s.precision = p;
@@ -319,7 +321,8 @@ TEST_F(Diff, DefaultToleranceComesFromTheGoldenOnly) {
 // Regression (issue 11): a noisy 16-sample Monte Carlo table passed against the quadrature golden,
 // on the strength of its own (large) estimate.
 TEST_F(Diff, NoisyMonteCarloTableFailsAgainstTheQuadratureGolden) {
-  TableSpec s;
+  Job s;
+  s.kind = &kind_named("dfg");
   s.name = "dfg";
   s.size = {16, 8};
   s.method = Method::mc;
@@ -395,7 +398,8 @@ TEST_F(Diff, IgnoreMetadataComparesAForeignLutByPosition) {
 
 // The structure check names model differences both files state.
 TEST_F(Diff, ModelDifferencesAreNamed) {
-  TableSpec s;
+  Job s;
+  s.kind = &kind_named("dfg");
   s.name = "dfg";
   s.size = {16, 8};
   s.method = Method::quadrature;

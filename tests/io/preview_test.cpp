@@ -23,6 +23,7 @@
 #include "brdfbake/io/atomic_file.h"
 #include "brdfbake/io/preview.h"
 #include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
 
 namespace fs = std::filesystem;
 namespace OCIO = OCIO_NAMESPACE;
@@ -133,7 +134,8 @@ class Preview : public ::testing::Test {
 };
 
 Table default_dfg() {
-  TableSpec spec;
+  Job spec;
+  spec.kind = &kind_named("dfg");
   spec.name = "dfg";
   spec.size = {128, 128};
   return bake(spec);
@@ -344,9 +346,9 @@ TEST_F(Preview, SmallTableIsEnlargedByNearestNeighbour) {
 }
 
 TEST_F(Preview, OneDimensionalTableIsAStrip) {
-  TableSpec spec;
+  Job spec;
   spec.name = "eavg";
-  spec.kind = TableKind::eavg;
+  spec.kind = &kind_named("eavg");
   spec.size = {32};
   const Png png = preview(bake(spec));
   EXPECT_EQ(png.height, 256);

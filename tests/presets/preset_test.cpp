@@ -24,9 +24,9 @@
 #include "brdfbake/io/writer.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
-#include "brdfbake/tables/combine.h"
-#include "brdfbake/tables/glass.h"
-#include "brdfbake/tables/ladder.h"
+#include "bake/combine.h"
+#include "kinds/glass.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
@@ -64,8 +64,8 @@ class References {
  public:
   explicit References(double tolerance) : tolerance_(tolerance) {}
 
-  double at(const TableSpec& source, const std::string& channel, const Point& p) {
-    TableSpec s = source;
+  double at(const Job& source, const std::string& channel, const Point& p) {
+    Job s = source;
     s.name = "reference";
     s.grid = Grid::texel_center;
     s.size = p.nodes;
@@ -74,11 +74,9 @@ class References {
     s.transposed = false;
     s.compat_shipped = false;
     s.ior.grid = Grid::texel_center;
-    if (s.size.size() == 3) s.ior.size = s.size[2];
     s.formats = {};
-    std::string key = source_key(s);
-    auto it = cache_.find(key);
-    if (it == cache_.end()) it = cache_.emplace(key, bake(s)).first;
+    auto it = std::find_if(cache_.begin(), cache_.end(), [&](const auto& c) { return same_values(c.first, s); });
+    if (it == cache_.end()) it = cache_.insert(cache_.end(), {s, bake(s)});
     const Table& t = it->second;
     int c = 0;
     while (t.channels[c].name != channel) ++c;
@@ -89,7 +87,7 @@ class References {
 
  private:
   double tolerance_;
-  std::map<std::string, Table> cache_;
+  std::vector<std::pair<Job, Table>> cache_;
 };
 
 /// How an engine samples its table, written down from its shader, independently of the file:
@@ -148,16 +146,26 @@ double surrounding(const Table& truth, int c, const Point& p) {
   return interpolate(truth, truth.values, c, taps);
 }
 
-/// The sources of a table: itself for a single-kind table.
-std::vector<TableSpec> sources_of(const TableSpec& spec, const Table& baked) {
-  if (spec.combined()) return spec.sources;
-  std::vector<TableSpec> out;
-  for (const Channel& ch : baked.channels) {
-    TableSpec s = spec;
-    s.source_channel = s.channel_name = ch.name;
-    out.push_back(s);
-  }
+/// The sources of a table's channels: itself for a single-kind table.
+std::vector<ChannelSource> sources_of(const TableJob& job, const Table& baked) {
+  if (const auto* combined = std::get_if<CombinedJob>(&job)) return combined->channels;
+  std::vector<ChannelSource> out;
+  for (const Channel& ch : baked.channels) out.push_back({std::get<Job>(job), ch.name, ch.name});
   return out;
+}
+
+/// Calls f on the job of every channel source (the job itself for a single-kind table).
+template <class F>
+void for_each_job(TableJob& job, F f) {
+  if (Job* single = std::get_if<Job>(&job)) return f(*single);
+  for (ChannelSource& c : std::get<CombinedJob>(job).channels) f(c.job);
+}
+
+/// The tolerance method = auto met: the strictest of its jobs'.
+double tolerance_of(TableJob job) {
+  double t = INFINITY;
+  for_each_job(job, [&](Job& j) { t = std::min(t, j.effective_tolerance()); });
+  return t;
 }
 
 /// The 16-bit data PNG's values / 65535, channel by channel in the table's layout.
@@ -186,15 +194,13 @@ void check_preset(const std::string& name, Engine engine = {}, bool compat = fal
   const fs::path dir = fs::temp_directory_path() / ("brdfbake_preset_" + name + (compat ? "_compat" : ""));
   fs::remove_all(dir);
   std::mt19937 rng(20261213);
-  for (TableSpec& spec : recipe.tables) {
-    if (compat) {
-      spec.compat_shipped = true;
-      for (TableSpec& s : spec.sources) s.compat_shipped = true;
-    }
-    SCOPED_TRACE(name + " table " + spec.name);
+  for (TableJob& spec : recipe.tables) {
+    if (compat) for_each_job(spec, [](Job& j) { j.compat_shipped = true; });
+    SCOPED_TRACE(name + " table " + output_of(spec).name);
     const Table baked = bake(spec);
-    EXPECT_LE(baked.max_error(), spec.effective_tolerance()) << "method auto must meet its tolerance";
-    const auto written = write_table(baked, spec, dir.string());
+    const double tolerance = tolerance_of(spec);
+    EXPECT_LE(baked.max_error(), tolerance) << "method auto must meet its tolerance";
+    const auto written = write_table(baked, output_of(spec), dir.string());
     std::vector<double> stored;
     bool png = false;  // values from a data PNG are clamped to [0, 1] (io/data_png.cpp)
     Table file;
@@ -215,24 +221,23 @@ void check_preset(const std::string& name, Engine engine = {}, bool compat = fal
     }
     // The references, at the texels (in the file's layout) and at the points: the quadrature
     // ladder climbed to a fifth of the table's tolerance, their own estimates within it.
-    const double reference_tolerance = spec.effective_tolerance() / 5;
-    TableSpec truth_spec = spec;
-    truth_spec.tolerance = reference_tolerance;
-    for (TableSpec& s : truth_spec.sources) s.tolerance = reference_tolerance;
+    const double reference_tolerance = tolerance / 5;
+    TableJob truth_spec = spec;
+    for_each_job(truth_spec, [&](Job& j) { j.tolerance = reference_tolerance; });
     Table truth = bake(truth_spec);
     EXPECT_LE(truth.max_error(), reference_tolerance);
     if (png) std::transform(truth.values.begin(), truth.values.end(), truth.values.begin(), clamp01);
-    const std::vector<TableSpec> sources = sources_of(spec, baked);
+    const std::vector<ChannelSource> sources = sources_of(spec, baked);
     References references(reference_tolerance);
     int checked = 0;
     for (int k = 0; k < 100; ++k) {
       const Point p = random_point(rng, baked.dimensions());
       for (int c = 0; c < baked.channel_count(); ++c) {
-        const double exact = references.at(sources[c], sources[c].source_channel, p);
+        const double exact = references.at(sources[c].job, sources[c].channel, p);
         const double ref = png ? clamp01(exact) : exact;
         const double interpolation = std::abs(surrounding(truth, c, p) - ref);
         const double got = engine_lookup(engine, file, stored, c, p);
-        EXPECT_NEAR(got, ref, spec.effective_tolerance() + storage + interpolation + 2 * reference_tolerance)
+        EXPECT_NEAR(got, ref, tolerance + storage + interpolation + 2 * reference_tolerance)
             << "channel " << baked.channels[c].name << " at point " << k;
         ++checked;
       }
@@ -255,7 +260,9 @@ TEST(Presets, EveryPresetFileParsesAndDocumentsItsShader) {
   for (const auto& e : fs::directory_iterator(std::string(BRDFBAKE_SOURCE_DIR) + "/configs/presets")) {
     const Recipe r = load_recipe(e.path().string());
     EXPECT_FALSE(r.tables.empty()) << e.path();
-    for (const TableSpec& s : r.tables) EXPECT_EQ(s.method, Method::automatic) << e.path() << " " << s.name;
+    for (TableJob t : r.tables) {
+      for_each_job(t, [&](Job& s) { EXPECT_EQ(s.method, Method::automatic) << e.path() << " " << s.name; });
+    }
     std::ifstream in(e.path());
     std::string first;
     std::getline(in, first);
@@ -267,10 +274,10 @@ TEST(Presets, EveryPresetFileParsesAndDocumentsItsShader) {
 
 TEST(Presets, CompatShippedMovesTheRowsOneTexelAndSaysSo) {
   Recipe r = preset("filament_mobile");
-  TableSpec& spec = r.tables[0];
-  const Axis plain = spec_roughness_axis(spec);
+  Job& spec = std::get<CombinedJob>(r.tables[0]).channels[0].job;
+  const Axis plain = job_roughness_axis(spec, spec.size[1]);
   spec.compat_shipped = true;
-  const Axis shipped = spec_roughness_axis(spec);
+  const Axis shipped = job_roughness_axis(spec, spec.size[1]);
   EXPECT_DOUBLE_EQ(plain.coordinate(0), 0.5 / 64);
   EXPECT_DOUBLE_EQ(shipped.coordinate(0), 1.5 / 64);
   EXPECT_DOUBLE_EQ(shipped.coordinate(62), 63.5 / 64);
@@ -303,13 +310,13 @@ struct Difference {
 /// E = E_R + E_T of the glass source `glass` at every node of the slices `z` (its model and its
 /// axes: x = rough, y = mu, as the preset stores them), by glass_albedo at the production level
 /// (~1e-9, below the preset's 2e-6), against Blender's values at the same nodes.
-Difference against_blender(const TableSpec& glass, const std::vector<int>& z, const std::vector<double>& blender) {
-  const Axis mu = spec_mu_axis(glass), rough = spec_roughness_axis(glass);
+Difference against_blender(const Job& glass, const std::vector<int>& z, const std::vector<double>& blender) {
+  const Axis mu = job_mu_axis(glass), rough = job_roughness_axis(glass, glass.size[1]), ior = job_ior_axis(glass, glass.size[2]);
   std::vector<double> d(z.size() * 256);
   parallel_items(static_cast<int>(d.size()), [&](int i) {
     const int x = i % 16, y = i / 16 % 16, k = z[i / 256];
-    const double eta = glass_eta(glass, glass.ior.parameter_at(k));
-    const Estimate<2> e = glass_albedo(glass_model(glass), mu.parameter_at(y), rough.parameter_at(x), eta, production_level());
+    const double eta = glass_eta(glass, ior.parameter_at(k));
+    const Estimate<2> e = glass_albedo(glass_model(glass), mu.parameter_at(y), rough.parameter_at(x), eta, production_level);
     d[i] = e.value[0] + e.value[1] - blender[(k * 16 + y) * 16 + x];
   }, {});
   Difference r;
@@ -327,10 +334,10 @@ TEST(Presets, CyclesGlassIsBlendersShippedGgxGlassE) {
   // differs by ~8.5e-5: microfacets at v.h ~ 1e-4 reflect (F ~ 0.15 at IOR 1 + 2e-8), where
   // Cycles, computing the IOR in float, has IOR = 1 and F = 0.
   const Recipe r = preset("cycles");
-  const auto table = std::find_if(r.tables.begin(), r.tables.end(), [](const TableSpec& t) { return t.name == "ggx_glass_E"; });
+  const auto table = std::find_if(r.tables.begin(), r.tables.end(), [](const TableJob& t) { return output_of(t).name == "ggx_glass_E"; });
   ASSERT_NE(table, r.tables.end());
-  ASSERT_EQ(table->sources.size(), 1u);
-  const TableSpec& glass = table->sources[0];
+  ASSERT_EQ(std::get<CombinedJob>(*table).channels.size(), 1u);
+  const Job& glass = std::get<CombinedJob>(*table).channels[0].job;
   const std::vector<double> blender = blender_ggx_glass_E();
   ASSERT_EQ(blender.size(), 4096u);
   const Difference unit = against_blender(glass, {0}, blender), rest = against_blender(glass, {1, 2, 5, 10, 15}, blender);
@@ -341,7 +348,7 @@ TEST(Presets, CyclesGlassIsBlendersShippedGgxGlassE) {
   EXPECT_LT(rest.max, 3e-5);
   EXPECT_LT(rest.rms, 1e-5);
   // The Beta form fails it, and so does the microfacet form at z = 0 without the smooth rule.
-  TableSpec beta = glass, microfacet = glass;
+  Job beta = glass, microfacet = glass;
   beta.transmission = TransmissionMasking::height_correlated;
   microfacet.smooth_refraction_within = 0;
   EXPECT_GT(against_blender(beta, {1}, blender).max, 0.5);

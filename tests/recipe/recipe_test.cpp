@@ -13,11 +13,14 @@ kind = "dfg"
 size = [16, 8]
 )";
 
+/// Table i of r, a single-kind one.
+const Job& job(const Recipe& r, size_t i) { return std::get<Job>(r.tables.at(i)); }
+
 TEST(Recipe, DefaultsAreTheDocumentedOnes) {
   const Recipe r = parse_recipe(minimal, "r.toml");
   EXPECT_EQ(r.output_dir, "out");
   ASSERT_EQ(r.tables.size(), 1u);
-  const TableSpec& s = r.tables[0];
+  const Job& s = job(r, 0);
   EXPECT_EQ(s.size, (std::vector<int>{16, 8}));
   EXPECT_EQ(s.distribution, Distribution::ggx);
   EXPECT_EQ(s.masking, Masking::height_correlated);
@@ -50,15 +53,15 @@ size = [32]
 )",
                                 "r.toml");
   EXPECT_EQ(r.output_dir, "tables");
-  const TableSpec& s = r.tables[0];
+  const Job& s = job(r, 0);
   EXPECT_EQ(s.distribution, Distribution::beckmann);
   EXPECT_EQ(s.masking, Masking::schlick_k);
   EXPECT_EQ(s.roughness, Mapping::linear);
   EXPECT_EQ(s.grid, Grid::node);
   EXPECT_EQ(s.layout, DfgLayout::filament);
   EXPECT_EQ(s.precision, Precision::half);
-  EXPECT_EQ(r.tables[1].kind, TableKind::eavg);
-  EXPECT_EQ(r.tables[1].size, std::vector<int>{32});
+  EXPECT_EQ(job(r, 1).kind->name, "eavg");
+  EXPECT_EQ(job(r, 1).size, std::vector<int>{32});
 }
 
 /// The message parse_recipe(text) throws.
@@ -173,15 +176,15 @@ lookup_min_nov = 0.05
 tolerance = 1e-8
 )",
                                 "r.toml");
-  const McSettings& mc = r.tables[0].mc;
-  EXPECT_EQ(r.tables[0].method, Method::mc);
+  const McSettings& mc = job(r, 0).mc;
+  EXPECT_EQ(job(r, 0).method, Method::mc);
   EXPECT_EQ(mc.sampler, Sampler::vndf_bounded);
   EXPECT_EQ(mc.points, PointSet::prng);
   EXPECT_EQ(mc.samples, 256);
   EXPECT_EQ(mc.replicas, 4);
   EXPECT_EQ(mc.seed, 9u);
   EXPECT_TRUE(mc.single_precision);
-  const TableSpec& s = r.tables[1];
+  const Job& s = job(r, 1);
   EXPECT_EQ(s.method, Method::automatic);
   EXPECT_TRUE(s.auto_size);
   EXPECT_TRUE(s.auto_precision);
@@ -213,21 +216,22 @@ ior_mapping = "f0-sqrt"
 ior = [1.0, inf]
 ior_clamp = [1e-4, 0.99]
 )", "r.toml");
-  const TableSpec& e = r.tables[0];
+  const Job& e = job(r, 0);
   EXPECT_TRUE(e.transposed);
   EXPECT_EQ(e.min_mu, 1e-4);
   EXPECT_FALSE(e.compat_shipped);
   EXPECT_EQ(e.formats, (std::vector<Format>{Format::png16, Format::header}));
   EXPECT_EQ(extension(Format::png16), ".png");
-  EXPECT_EQ(spec_mu_axis(e).coordinate(0), 1e-4);  // Cycles: mu = max(j / 31, 1e-4)
-  EXPECT_EQ(spec_mu_axis(e).coordinate(1), 1.0 / 31);
-  const TableSpec& d = r.tables[1];
+  EXPECT_EQ(job_mu_axis(e).coordinate(0), 1e-4);  // Cycles: mu = max(j / 31, 1e-4)
+  EXPECT_EQ(job_mu_axis(e).coordinate(1), 1.0 / 31);
+  const Job& d = job(r, 1);
   EXPECT_TRUE(d.compat_shipped);
   EXPECT_FALSE(d.transposed);
-  EXPECT_EQ(spec_roughness_axis(d).coordinate(0), 1.5 / 16);
-  EXPECT_EQ(spec_roughness_axis(d).coordinate(15), 1.0);
-  EXPECT_EQ(spec_mu_axis(d).coordinate(0), 0.5 / 16);  // NoV is not shifted
-  const Axis& ior = r.tables[2].ior;
+  EXPECT_EQ(job_roughness_axis(d, d.size[1]).coordinate(0), 1.5 / 16);
+  EXPECT_EQ(job_roughness_axis(d, d.size[1]).coordinate(15), 1.0);
+  EXPECT_EQ(job_mu_axis(d).coordinate(0), 0.5 / 16);  // NoV is not shifted
+  const Job& glass = job(r, 2);
+  const Axis ior = job_ior_axis(glass, glass.size[2]);
   EXPECT_EQ(ior.coordinate(0), 1e-4);
   EXPECT_EQ(ior.coordinate(3), 0.99);
   EXPECT_NEAR(ior.parameter_at(3), 99.5025, 1e-3);  // (1 + z^2) / (1 - z^2) at z = 0.99: Cycles' largest IOR
@@ -251,22 +255,22 @@ visibility = "ashikhmin"
 channel = "E"
 name = "cloth"
 )", "r.toml");
-  const TableSpec& s = r.tables[0];
-  ASSERT_TRUE(s.combined());
-  ASSERT_EQ(s.sources.size(), 2u);
-  EXPECT_EQ(s.size, (std::vector<int>{16, 8}));
+  ASSERT_TRUE(std::holds_alternative<CombinedJob>(r.tables[0]));
+  const CombinedJob& s = std::get<CombinedJob>(r.tables[0]);
+  ASSERT_EQ(s.channels.size(), 2u);
+  EXPECT_EQ(size_of(r.tables[0]), (std::vector<int>{16, 8}));
   EXPECT_EQ(s.precision, Precision::half);
-  EXPECT_EQ(s.sources[0].kind, TableKind::dfg);
-  EXPECT_EQ(s.sources[0].layout, DfgLayout::filament);
-  EXPECT_EQ(s.sources[0].source_channel, "B");
-  EXPECT_EQ(s.sources[0].channel_name, "B");
-  EXPECT_EQ(s.sources[1].kind, TableKind::sheen);
-  EXPECT_EQ(s.sources[1].visibility, SheenVisibility::ashikhmin);
-  EXPECT_EQ(s.sources[1].channel_name, "cloth");
-  for (const TableSpec& src : s.sources) {  // the table's keys are inherited
-    EXPECT_EQ(src.size, s.size);
-    EXPECT_EQ(src.precision, Precision::half);
-    EXPECT_EQ(src.tolerance, 1e-4);
+  EXPECT_EQ(s.channels[0].job.kind->name, "dfg");
+  EXPECT_EQ(s.channels[0].job.layout, DfgLayout::filament);
+  EXPECT_EQ(s.channels[0].channel, "B");
+  EXPECT_EQ(s.channels[0].as, "B");
+  EXPECT_EQ(s.channels[1].job.kind->name, "sheen");
+  EXPECT_EQ(s.channels[1].job.visibility, SheenVisibility::ashikhmin);
+  EXPECT_EQ(s.channels[1].as, "cloth");
+  for (const ChannelSource& src : s.channels) {  // the table's keys are inherited
+    EXPECT_EQ(src.job.size, size_of(r.tables[0]));
+    EXPECT_EQ(src.job.precision, Precision::half);
+    EXPECT_EQ(src.job.tolerance, 1e-4);
   }
 }
 
@@ -286,11 +290,11 @@ ktx2_format = "R32G32_SFLOAT"
 kind = "energy"
 channel = "E"
 )", "r.toml");
-  EXPECT_EQ(r.tables[0].ktx2_components, 4);
-  EXPECT_EQ(r.tables[0].precision, Precision::half);
-  EXPECT_EQ(r.tables[1].ktx2_components, 2);
-  EXPECT_EQ(r.tables[1].precision, Precision::float32);
-  EXPECT_EQ(parse_recipe(minimal, "r.toml").tables[0].ktx2_components, 0);
+  EXPECT_EQ(output_of(r.tables[0]).ktx2_components, 4);
+  EXPECT_EQ(output_of(r.tables[0]).precision, Precision::half);
+  EXPECT_EQ(output_of(r.tables[1]).ktx2_components, 2);
+  EXPECT_EQ(output_of(r.tables[1]).precision, Precision::float32);
+  EXPECT_EQ(output_of(parse_recipe(minimal, "r.toml").tables[0]).ktx2_components, 0);
 }
 
 }  // namespace

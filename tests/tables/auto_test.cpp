@@ -7,12 +7,11 @@
 #include "bake_support.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/auto_size.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
 
-int fine_level() { return static_cast<int>(quadrature_ladder().size()) - 1; }
 
 TEST(Auto, DefaultRecipeMeetsOneMicroAtEveryTexel) {
   // Every table of configs/default.toml is float and method = auto (tolerance 1e-7): against the
@@ -20,13 +19,14 @@ TEST(Auto, DefaultRecipeMeetsOneMicroAtEveryTexel) {
   // 1e-10: the half-vector rule misses by at most a few 1e-12 at a handful of texels).
   const Recipe r = load_recipe(BRDFBAKE_SOURCE_DIR "/configs/default.toml");
   ASSERT_EQ(r.tables.size(), 4u);
-  for (const TableSpec& spec : r.tables) {
+  for (const TableJob& table : r.tables) {
+    const Job& spec = std::get<Job>(table);
     ASSERT_EQ(spec.method, Method::automatic) << spec.name;
     ASSERT_EQ(spec.precision, Precision::float32) << spec.name;
     const Table t = bake(spec);
-    TableSpec ref_spec = spec;
+    Job ref_spec = spec;
     ref_spec.method = Method::quadrature;
-    ref_spec.quadrature_level = fine_level();
+    ref_spec.quadrature_level = Level::finest;
     const Table ref = bake(ref_spec);
     double worst = 0;
     for (size_t k = 0; k < t.values.size(); ++k) {
@@ -41,7 +41,7 @@ TEST(Auto, DefaultRecipeMeetsOneMicroAtEveryTexel) {
 }
 
 TEST(Auto, LooserTolerancesPickCheaperLevels) {
-  TableSpec s = test::node_spec(TableKind::dfg, {16, 16});
+  Job s = test::node_spec("dfg", {16, 16});
   s.method = Method::automatic;
   s.tolerance = 1e-4;
   const Table loose = bake(s);
@@ -57,7 +57,7 @@ TEST(Auto, LooserTolerancesPickCheaperLevels) {
 }
 
 TEST(AutoSize, PicksTheSmallestSizeMeetingTheLookupTolerance) {
-  TableSpec s = test::node_spec(TableKind::energy, {0, 0});
+  Job s = test::node_spec("energy", {0, 0});
   s.grid = Grid::texel_center;
   s.roughness = Mapping::squared;
   s.method = Method::automatic;
@@ -67,10 +67,10 @@ TEST(AutoSize, PicksTheSmallestSizeMeetingTheLookupTolerance) {
   const Table t = bake(s);
   EXPECT_LE(t.lookup_error, 1e-2);
   // Half the size must fail: recompute its lookup error independently of the search.
-  TableSpec half_size = s;
+  Job half_size = s;
   half_size.auto_size = false;
   half_size.size = {t.width() / 2, t.width() / 2};
-  TableSpec truth_spec = half_size;
+  Job truth_spec = half_size;
   truth_spec.size = {2 * t.width() + 1, 2 * t.width() + 1};
   truth_spec.grid = Grid::node;
   const LookupError smaller = lookup_error(bake(half_size), bake(truth_spec), Precision::float32, s.lookup_min_nov);

@@ -3,16 +3,17 @@
 #pragma once
 
 #include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake::test {
 
 /// A spec on the node grid with roughness = alpha, so that texel (i, j) sits at
 /// mu = i / (nx - 1), alpha = j / (ny - 1) exactly, baked by the production quadrature.
-inline TableSpec node_spec(TableKind kind, std::vector<int> size, Masking masking = Masking::height_correlated,
+inline Job node_spec(std::string_view kind, std::vector<int> size, Masking masking = Masking::height_correlated,
                            Distribution d = Distribution::ggx) {
-  TableSpec s;
+  Job s;
   s.name = "test";
-  s.kind = kind;
+  s.kind = &kind_named(kind);
   s.size = std::move(size);
   s.masking = masking;
   s.distribution = d;

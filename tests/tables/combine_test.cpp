@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Multi-channel tables: the channels are the single-kind tables' channels bit for bit, with their
 // error estimates and provenance, and bad combinations are one-line errors naming file and line.
-#include "brdfbake/tables/combine.h"
+#include "bake/combine.h"
 
 #include <gtest/gtest.h>
 
@@ -56,14 +56,14 @@ class Combine : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const Recipe r = parse_recipe(recipe_text, "combine.toml");
-    for (const TableSpec& s : r.tables) tables_.push_back(bake(s));
+    for (const TableJob& s : r.tables) tables_.push_back(bake(s));
     specs_ = r.tables;
   }
   static std::vector<Table> tables_;
-  static std::vector<TableSpec> specs_;
+  static std::vector<TableJob> specs_;
 };
 std::vector<Table> Combine::tables_;
-std::vector<TableSpec> Combine::specs_;
+std::vector<TableJob> Combine::specs_;
 
 TEST_F(Combine, ChannelsAndErrorsAreTheSingleKindTablesBitForBit) {
   const Table& packed = tables_[0];
@@ -103,7 +103,7 @@ TEST_F(Combine, AttributesSayWhichKindOptionsAndMethodMadeEachChannel) {
 TEST_F(Combine, EveryWriterTakesItAndTheExrComesBackWhole) {
   const auto dir = std::filesystem::temp_directory_path() / "brdfbake_combine_test";
   std::filesystem::remove_all(dir);
-  const auto written = write_table(tables_[0], specs_[0], dir.string());
+  const auto written = write_table(tables_[0], output_of(specs_[0]), dir.string());
   ASSERT_EQ(written.size(), 6u);
   for (const std::string& path : written) EXPECT_GT(std::filesystem::file_size(path), 100u) << path;
   const Table back = read_table((dir / "packed.exr").string());
@@ -119,10 +119,10 @@ TEST_F(Combine, EveryWriterTakesItAndTheExrComesBackWhole) {
 }
 
 TEST_F(Combine, SharedSourcesAreBakedOnce) {
-  TableSpec s = specs_[0];
-  EXPECT_EQ(source_key(s.sources[0]), source_key(specs_[1]));
-  EXPECT_NE(source_key(s.sources[0]), source_key(s.sources[2]));
-  EXPECT_NE(source_key(s.sources[0]), source_key(s.sources[1]));
+  const CombinedJob& s = std::get<CombinedJob>(specs_[0]);
+  EXPECT_TRUE(same_values(s.channels[0].job, std::get<Job>(specs_[1])));
+  EXPECT_FALSE(same_values(s.channels[0].job, s.channels[2].job));
+  EXPECT_FALSE(same_values(s.channels[0].job, s.channels[1].job));
 }
 
 struct BadCombo {

@@ -14,6 +14,7 @@
 #include "brdfbake/io/exr.h"
 #include "brdfbake/physics/ggx.h"
 #include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
@@ -50,7 +51,8 @@ std::array<double, 2> dfg_over_light(double mu, double alpha) {
 }
 
 TEST(DfgIndependent, BakedExrAgreesWithLightSpaceIntegration) {
-  TableSpec spec;
+  Job spec;
+  spec.kind = &kind_named("dfg");
   spec.name = "dfg";
   spec.size = {128, 128};
   const Table t = bake(spec);

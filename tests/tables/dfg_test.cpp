@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // The dfg and energy tables against the oracles, the closed forms and the delta limit.
-#include "brdfbake/tables/dfg.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +19,7 @@ struct At {
 At at(double mu, double alpha) { return {int(std::lround(mu * 10)), int(std::lround(alpha * 10))}; }
 
 void expect_oracles(Masking m, const std::string& masking_name, Distribution d, const std::string& dist) {
-  TableSpec spec = test::node_spec(TableKind::dfg, {11, 11}, m, d);
+  Job spec = test::node_spec("dfg", {11, 11}, m, d);
   const Table ab = bake(spec);
   spec.layout = DfgLayout::filament;
   const Table be = bake(spec);
@@ -52,7 +51,7 @@ TEST(Dfg, BeckmannAlbedoMatchesOracle) {
 }
 
 TEST(Dfg, ErrorEstimateBoundsTheTrueError) {
-  const Table t = bake(test::node_spec(TableKind::dfg, {11, 11}));
+  const Table t = bake(test::node_spec("dfg", {11, 11}));
   for (const test::Oracle& o : test::oracles_where("splitsum_A", "GGX", "smith_height_correlated")) {
     const auto [i, j] = at(o.mu, o.alpha);
     if (j == 0) continue;
@@ -62,7 +61,7 @@ TEST(Dfg, ErrorEstimateBoundsTheTrueError) {
 
 TEST(Dfg, DeltaLimitAtAlphaZero) {
   // alpha -> 0: h = n, so A = 1 - (1 - mu)^5 and B = (1 - mu)^5 (oracles at mu = 0.2, 0.5).
-  const Table t = bake(test::node_spec(TableKind::dfg, {11, 11}));
+  const Table t = bake(test::node_spec("dfg", {11, 11}));
   for (int i = 0; i <= 10; ++i) {
     const double fc = std::pow(1 - i / 10.0, 5);
     EXPECT_DOUBLE_EQ(t.at(i, 0, 0), 1 - fc);
@@ -72,7 +71,7 @@ TEST(Dfg, DeltaLimitAtAlphaZero) {
   EXPECT_NEAR(t.at(5, 0, 0), 0.96875, 1e-15);
   // The integrated values approach the limit: texel-centre row 0 of a 4096-row perceptual
   // axis has alpha = (0.5 / 4096)^2 = 1.5e-8.
-  TableSpec tiny = test::node_spec(TableKind::dfg, {5, 4096});
+  Job tiny = test::node_spec("dfg", {5, 4096});
   tiny.grid = Grid::texel_center;
   tiny.roughness = Mapping::squared;
   const Table u = bake(tiny);
@@ -85,7 +84,7 @@ TEST(Dfg, DeltaLimitAtAlphaZero) {
 
 TEST(Energy, AlphaOneRowIsTheClosedForm) {
   // E(mu, 1) = 1 - mu ln(1 + 1/mu) for height-correlated GGX (D = 1/pi), E(0, 1) = 1.
-  const Table t = bake(test::node_spec(TableKind::energy, {65, 2}));
+  const Table t = bake(test::node_spec("energy", {65, 2}));
   for (int i = 0; i < 65; ++i) {
     const double mu = i / 64.0;
     const double exact = mu == 0 ? 1.0 : 1 - mu * std::log1p(1 / mu);
@@ -98,7 +97,7 @@ TEST(Energy, AlphaOneRowIsTheClosedForm) {
 TEST(Energy, GrazingViewRisesTowardsOne) {
   // E does not vanish at grazing view (../shared/docs/math.md, section 6): 0.996 at
   // mu = 0.001, alpha = 0.5, and exactly 1 at mu = 0 for the height-correlated form.
-  TableSpec s = test::node_spec(TableKind::energy, {1001, 3});
+  Job s = test::node_spec("energy", {1001, 3});
   const Table t = bake(s);
   EXPECT_NEAR(t.at(0, 1, 0), 1.0, 1e-9);
   EXPECT_NEAR(t.at(1, 1, 0), 0.996287683903, 1e-8);
@@ -109,7 +108,7 @@ TEST(Energy, GrazingViewRisesTowardsOne) {
 }
 
 TEST(Tables, ABrokenValueIsAnInternalErrorNamingTableChannelTexelAndValue) {
-  TableSpec s = test::node_spec(TableKind::g1, {4, 3});
+  Job s = test::node_spec("g1", {4, 3});
   s.name = "masking";
   const Table good = bake(s);
   EXPECT_NO_THROW(check_bounds(good, s));
@@ -138,10 +137,10 @@ TEST(Tables, EveryModelBakesFiniteNonNegativeValuesIncludingTheEdges) {
   for (Grid g : {Grid::node, Grid::texel_center}) {
     for (Masking m : {Masking::height_correlated, Masking::separable, Masking::schlick_k}) {
       for (Distribution d : {Distribution::ggx, Distribution::beckmann}) {
-        for (TableKind k : {TableKind::dfg, TableKind::energy}) {
-          TableSpec s = test::node_spec(k, {9, 9}, m, d);
+        for (const char* k : {"dfg", "energy"}) {
+          Job s = test::node_spec(k, {9, 9}, m, d);
           s.grid = g;
-          EXPECT_NO_THROW(bake(s)) << name(k) << " " << name(m) << " " << name(d);
+          EXPECT_NO_THROW(bake(s)) << k << " " << name(m) << " " << name(d);
         }
       }
     }

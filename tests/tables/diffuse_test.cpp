@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // The pre-integrated renormalised Disney diffuse against closed forms and Monte Carlo.
-#include "brdfbake/tables/diffuse.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +10,7 @@
 #include "bake_support.h"
 #include "brdfbake/physics/constants.h"
 #include "brdfbake/physics/disney.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
@@ -34,8 +33,8 @@ double closed_form(double mu_v, double alpha) {
 }
 
 /// mu = i / 10, alpha = j / 10 (linear roughness axis, nodes).
-Table node_table(int level = -1) {
-  TableSpec s = test::node_spec(TableKind::diffuse, {11, 11});
+Table node_table(std::optional<Level> level = {}) {
+  Job s = test::node_spec("diffuse", {11, 11});
   s.quadrature_level = level;
   return bake(s);
 }
@@ -75,7 +74,7 @@ TEST(Diffuse, MatchesTheClosedFormEverywhereWithinItsEstimate) {
     for (int j = 0; j < 11; ++j) EXPECT_NEAR(t.at(i, j, 0), closed_form(i / 10.0, j / 10.0), 1e-13) << i << ", " << j;
   }
   // The cheapest level errs visibly, and its estimate covers what it errs by.
-  const Table draft = node_table(0);
+  const Table draft = node_table(Level::draft);
   double worst = 0;
   for (int i = 0; i < 11; ++i) {
     for (int j = 0; j < 11; ++j) {
@@ -116,9 +115,9 @@ TEST(Diffuse, AgreesWithCosineSampledMonteCarlo) {
 }
 
 TEST(Diffuse, DefaultTableThroughBake) {
-  TableSpec s;
+  Job s;
   s.name = "fd";
-  s.kind = TableKind::diffuse;
+  s.kind = &kind_named("diffuse");
   s.size = {128, 128};  // perceptual roughness at texel centres, method auto, tolerance 1e-7
   const Table t = bake(s);
   EXPECT_EQ(t.kind, "diffuse");

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // F_avg against the oracles, the reciprocity of dielectric Fresnel and Schlick's closed form.
-#include "brdfbake/tables/favg.h"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +15,8 @@ namespace {
 
 /// An favg table of n entries on the node grid over IOR [lo, hi] (or F0 over [0, 1] for
 /// Schlick), as the recipe fills spec.ior.
-TableSpec favg_spec(FresnelModel fresnel, int n, double lo = 0, double hi = 1, Mapping mapping = Mapping::linear) {
-  TableSpec s = test::node_spec(TableKind::favg, {n});
+Job favg_spec(FresnelModel fresnel, int n, double lo = 0, double hi = 1, Mapping mapping = Mapping::linear) {
+  Job s = test::node_spec("favg", {n});
   s.fresnel = fresnel;
   s.ior = fresnel == FresnelModel::schlick ? Axis{"F0", "F0", Mapping::linear, Grid::node, n}
                                            : ior_axis(n, Grid::node, mapping, lo, hi);
@@ -25,8 +24,8 @@ TableSpec favg_spec(FresnelModel fresnel, int n, double lo = 0, double hi = 1, M
 }
 
 /// F_avg at eta and at 1 / eta, from one two-entry table.
-std::pair<double, double> favg_pair(double eta, int level = -1) {
-  TableSpec s = favg_spec(FresnelModel::dielectric, 2, 1 / eta, eta);
+std::pair<double, double> favg_pair(double eta, std::optional<Level> level = {}) {
+  Job s = favg_spec(FresnelModel::dielectric, 2, 1 / eta, eta);
   s.quadrature_level = level;
   const Table t = bake(s);
   return {t.at(1, 0, 0), t.at(0, 0, 0)};
@@ -52,8 +51,8 @@ TEST(Favg, DielectricOracles) {
 TEST(Favg, DraftEstimateCoversItsError) {
   // eta = 1 / 1.5 crosses the kink of total internal reflection: the split rule, at its cheapest.
   const double eta = 1 / 1.5, truth = test::oracles_where("Favg_dielectric = 2 Int F mu dmu (eta=0.666667)", "Fresnel")[0].value;
-  TableSpec s = favg_spec(FresnelModel::dielectric, 2, eta, 1.5);
-  s.quadrature_level = 0;
+  Job s = favg_spec(FresnelModel::dielectric, 2, eta, 1.5);
+  s.quadrature_level = Level::draft;
   const Table t = bake(s);
   EXPECT_LE(std::abs(t.at(0, 0, 0) - truth), t.error[0]);
   EXPECT_LT(t.error[0], 1e-6);

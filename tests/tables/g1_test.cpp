@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/g1.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +12,7 @@ namespace {
 
 TEST(G1Table, NumericLambdaMatchesTheClosedForms) {
   for (Distribution d : {Distribution::ggx, Distribution::beckmann}) {
-    const Table t = bake(test::node_spec(TableKind::g1, {21, 21}, Masking::height_correlated, d));
+    const Table t = bake(test::node_spec("g1", {21, 21}, Masking::height_correlated, d));
     for (int j = 1; j < 21; ++j) {
       for (int i = 1; i < 21; ++i) {
         const double mu = i / 20.0, alpha = j / 20.0;
@@ -27,7 +26,7 @@ TEST(G1Table, NumericLambdaMatchesTheClosedForms) {
 }
 
 TEST(G1Table, EdgesAreFinite) {
-  const Table t = bake(test::node_spec(TableKind::g1, {5, 5}));
+  const Table t = bake(test::node_spec("g1", {5, 5}));
   for (int j = 0; j < 5; ++j) {
     EXPECT_EQ(t.at(4, j, 0), 0.0);  // mu = 1: nothing is back-facing
     EXPECT_EQ(t.at(4, j, 1), 1.0);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Rough dielectric albedo tables against the oracles, the masking-only furnace, closed forms at
 // eta = 1 and alpha = 0, Monte Carlo with visible-normal sampling, and their own error estimates.
-#include "brdfbake/tables/glass.h"
+#include "kinds/glass.h"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +16,12 @@
 #include "brdfbake/io/description.h"
 #include "brdfbake/physics/fresnel.h"
 #include "brdfbake/recipe/recipe.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
 
-const int production = production_level();
+const Level production = production_level;
 
 /// The eta of an oracle row, written "eta=1.5", "eta=0.666667" or "eta=1/1.5" in its quantity.
 /// 0.666667 is 1 / 1.5 printed to 6 digits: the values are for 1 / 1.5 (at 0.666667 they miss
@@ -40,8 +40,8 @@ GlassModel model(TransmissionMasking t, Masking m = Masking::height_correlated, 
 GlassModel furnace(Distribution d = Distribution::ggx) { return {d, Masking::height_correlated, {}, true}; }
 
 /// A glass spec on the node grid with roughness = alpha and IOR linear over [lo, hi].
-TableSpec glass_spec(TableKind kind, std::vector<int> size, double lo, double hi) {
-  TableSpec s = test::node_spec(kind, size);
+Job glass_spec(std::string_view kind, std::vector<int> size, double lo, double hi) {
+  Job s = test::node_spec(kind, size);
   s.ior = ior_axis(size.back(), Grid::node, Mapping::linear, lo, hi);
   return s;
 }
@@ -228,8 +228,8 @@ std::string describe_value(const Table& t, const std::string& key) {
 }
 
 /// The glass spec of a one-table recipe with the given extra keys.
-TableSpec recipe_glass(const std::string& keys) {
-  return parse_recipe("[[table]]\nname = \"g\"\nkind = \"glass\"\nsize = [2, 2, 2]\n" + keys, "glass.toml").tables.at(0);
+Job recipe_glass(const std::string& keys) {
+  return std::get<Job>(parse_recipe("[[table]]\nname = \"g\"\nkind = \"glass\"\nsize = [2, 2, 2]\n" + keys, "glass.toml").tables.at(0));
 }
 
 TEST(GlassRecipe, TransmissionMaskingFormsAreWhatTheirNamesSay) {
@@ -248,7 +248,7 @@ TEST(GlassRecipe, TransmissionMaskingFormsAreWhatTheirNamesSay) {
   const double mu = 0.125, alpha = 0.875 * 0.875, ior = 1.25;
   for (const Form& f : forms) {
     SCOPED_TRACE(f.name);
-    const TableSpec spec = recipe_glass("transmission_masking = \"" + f.name + "\"\n");
+    const Job spec = recipe_glass("transmission_masking = \"" + f.name + "\"\n");
     ASSERT_EQ(spec.transmission, f.form);
     EXPECT_EQ(name(spec.transmission), f.name);
     const Estimate<2> e = glass_albedo(glass_model(spec), mu, alpha, glass_eta(spec, ior), production);
@@ -256,9 +256,9 @@ TEST(GlassRecipe, TransmissionMaskingFormsAreWhatTheirNamesSay) {
     const McResult mc = monte_carlo(glass_model(spec), mu, alpha, ior, 400000);
     EXPECT_NEAR(e.value[1], mc.value[1], 4.5 * mc.sigma[1] + e.error[1]);
     // The file says the form in words, not only by name.
-    TableSpec cheap = spec;
+    Job cheap = spec;
     cheap.method = Method::quadrature;
-    cheap.quadrature_level = 0;
+    cheap.quadrature_level = Level::draft;
     const Table t = bake(cheap);
     EXPECT_EQ(t.attribute("transmission_masking"), f.name);
     EXPECT_NE(t.attribute("transmission_masking.form").find(f.formula), std::string::npos) << t.attribute("transmission_masking.form");
@@ -291,9 +291,9 @@ TEST(GlassRecipe, SmoothRefractionWithinIsABandAroundEtaOne) {
 TEST(GlassTable, LeavingIorAxisSaysTheRelativeEtaIsItsReciprocal) {
   // side = "leave" integrates eta = 1 / IOR: the axis must not call the IOR "eta".
   for (const GlassSide side : {GlassSide::enter, GlassSide::leave}) {
-    TableSpec s = glass_spec(TableKind::glass, {2, 2, 2}, 1.0, 3.0);
+    Job s = glass_spec("glass", {2, 2, 2}, 1.0, 3.0);
     s.side = side;
-    s.quadrature_level = 0;
+    s.quadrature_level = Level::draft;
     const Table t = bake(s);
     const Axis& z = t.axes[2];
     const std::string text = describe_value(t, "brdfbake:axis.z");
@@ -332,7 +332,7 @@ TEST(GlassTable, BoundsAndEdges) {
   // mu = 0 ... 1, alpha = 0 ... 1 and IOR = 1 ... 2 on the node grid, both sides, both NDFs.
   for (const Distribution d : {Distribution::ggx, Distribution::beckmann}) {
     for (const GlassSide side : {GlassSide::enter, GlassSide::leave}) {
-      TableSpec s = glass_spec(TableKind::glass, {5, 5, 3}, 1.0, 2.0);
+      Job s = glass_spec("glass", {5, 5, 3}, 1.0, 2.0);
       s.distribution = d;
       s.side = side;
       const Table t = bake(s);  // bake() rejects NaN, infinity and negative values
@@ -356,15 +356,15 @@ TEST(GlassTable, BoundsAndEdges) {
 
 TEST(GlassTable, ErrorEstimatesAreHonest) {
   // The cheapest level's values against the finest: the estimate must cover the difference.
-  TableSpec s = glass_spec(TableKind::glass, {6, 5, 3}, 1.2, 2.5);
+  Job s = glass_spec("glass", {6, 5, 3}, 1.2, 2.5);
   s.roughness = Mapping::squared;
   s.grid = Grid::texel_center;
   s.ior.grid = Grid::texel_center;
   for (const GlassSide side : {GlassSide::enter, GlassSide::leave}) {
     s.side = side;
-    s.quadrature_level = 0;
+    s.quadrature_level = Level::draft;
     const Table cheap = bake(s);
-    s.quadrature_level = static_cast<int>(quadrature_ladder().size()) - 1;
+    s.quadrature_level = Level::finest;
     const Table fine = bake(s);
     EXPECT_GT(cheap.max_error(), 1e-9);  // the cheap level is measurably worse
     for (size_t i = 0; i < cheap.values.size(); ++i) {
@@ -375,7 +375,7 @@ TEST(GlassTable, ErrorEstimatesAreHonest) {
 }
 
 TEST(GlassTable, AutoMeetsTheTolerance) {
-  TableSpec s = glass_spec(TableKind::glass, {4, 4, 2}, 1.1, 2.0);
+  Job s = glass_spec("glass", {4, 4, 2}, 1.1, 2.0);
   s.method = Method::automatic;
   s.tolerance = 1e-7;
   const Table t = bake(s);
@@ -401,13 +401,13 @@ TEST(GlassEavg, EqualsAnOuterIntegrationOfTheGlassTable) {
   const int n = 129;
   {  // leaving (eta < 1): the harder side, with the kink at c_crit
     const GlassSide side = GlassSide::leave;
-    TableSpec g = glass_spec(TableKind::glass, {n, 2, 2}, 1.33, 1.6);
+    Job g = glass_spec("glass", {n, 2, 2}, 1.33, 1.6);
     g.side = side;
-    TableSpec a = glass_spec(TableKind::glass_eavg, {2, 2}, 1.33, 1.6);
+    Job a = glass_spec("glass_eavg", {2, 2}, 1.33, 1.6);
     a.side = side;
-    // Both at level "single" (error ~1e-8, well below Simpson's ~1e-6): half the cost of the
+    // Both at level "fine" (error ~1e-8, well below Simpson's ~1e-6): half the cost of the
     // production level, and still a table off by more than Simpson's error fails.
-    g.quadrature_level = a.quadrature_level = 3;
+    g.quadrature_level = a.quadrature_level = Level::fine;
     const Table e = bake(g), avg = bake(a);
     for (int z = 0; z < 2; ++z) {
       for (int y = 1; y < 2; ++y) {  // alpha = 1 (alpha = 0: F(mu) has its kink at c_crit; cost keeps it to one)

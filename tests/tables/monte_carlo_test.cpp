@@ -7,7 +7,7 @@
 
 #include "../support/oracles.h"
 #include "bake_support.h"
-#include "brdfbake/tables/reflection_mc.h"
+#include "kinds/reflection_mc.h"
 
 #include <tbb/global_control.h>
 
@@ -26,14 +26,14 @@ McSettings settings(Sampler s, PointSet p, int samples, int replicas = 8, bool s
 
 /// The quadrature's (A, B) at (mu, alpha): the reference.
 Estimate<2> reference(double mu, double alpha, Masking m = Masking::height_correlated) {
-  TableSpec s = test::node_spec(TableKind::dfg, {2, 2}, m);
+  Job s = test::node_spec("dfg", {2, 2}, m);
   s.method = Method::quadrature;
   Table t = make_table("ref", "dfg", {mu_axis(1, Grid::texel_center), roughness_axis(1, Grid::texel_center, Mapping::linear)},
                        {{"A", ""}, {"B", ""}});
   std::vector<double> alphas{alpha};
   std::vector<int> rows{0};
   reflection::with_integrand<reflection::ScaleBias>(Distribution::ggx, m, [&](auto f) {
-    reflection::integrate_column(half_vector_rule(production_level()), f, t, 0, mu, alphas, rows);
+    reflection::integrate_column(half_vector_rule(production_level), f, t, 0, mu, alphas, rows);
   });
   return {{t.at(0, 0, 0), t.at(0, 0, 1)}, {t.error[0], t.error[1]}};
 }
@@ -57,7 +57,8 @@ TEST(MonteCarlo, EverySamplerAndPointSetIsUnbiased) {
 TEST(MonteCarlo, ErrorEstimatesAreHonestOverATable) {
   // 16 x 16 DFG at texel centres, 1024 samples in 8 replicas: the true error stays below twice the
   // estimate at >= 95% of the values, for every method.
-  TableSpec spec;
+  Job spec;
+  spec.kind = &kind_named("dfg");
   spec.name = "t";
   spec.size = {16, 16};
   spec.method = Method::quadrature;
@@ -130,7 +131,8 @@ TEST(MonteCarlo, FloatSamplesOverTwoToTheTwentyStayAccurate) {
 }
 
 TEST(MonteCarlo, SameBitsForAnyThreadCount) {
-  TableSpec spec;
+  Job spec;
+  spec.kind = &kind_named("dfg");
   spec.name = "t";
   spec.size = {8, 8};
   spec.method = Method::mc;
@@ -146,13 +148,13 @@ TEST(MonteCarlo, SameBitsForAnyThreadCount) {
 }
 
 TEST(MonteCarlo, LambdaAndEavgMatchTheirReferences) {
-  TableSpec g = test::node_spec(TableKind::g1, {3, 3});  // mu, alpha in {0, 0.5, 1}
+  Job g = test::node_spec("g1", {3, 3});  // mu, alpha in {0, 0.5, 1}
   g.method = Method::mc;
   g.mc = settings(Sampler::ndf, PointSet::sobol, 1 << 16, 16);
   const Table t = bake(g);
   const double lambda = test::oracles_where("Lambda", "GGX", "smith")[0].value;  // mu = alpha = 0.5
   EXPECT_NEAR(t.at(1, 1, 0), lambda, 2 * t.error[(1 * 3 + 1) * 2]);
-  TableSpec e = test::node_spec(TableKind::eavg, {2});
+  Job e = test::node_spec("eavg", {2});
   e.method = Method::mc;
   e.mc = settings(Sampler::vndf_caps, PointSet::sobol, 1 << 16, 16);
   const Table a = bake(e);

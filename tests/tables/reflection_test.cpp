@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The integrands' masking forms, rewritten for one division per node, against the plain
 // physics: G2(v, l) / mu_v from physics/microfacet.h.
-#include "brdfbake/tables/reflection.h"
+#include "kinds/reflection.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // Kind sheen (E_sheen of the Charlie NDF) and kind g1 with the Charlie NDF: oracles, a second
 // integration written here from the vectors (tanh-sinh over (mu_l, phi_l)), Filament's own
 // estimator, closed forms at n.v = 0, bounds and the honesty of the error estimate.
-#include "brdfbake/tables/sheen.h"
+#include "brdfbake/integrate/smith_lambda.h"
 
 #include <gtest/gtest.h>
 
@@ -15,24 +15,16 @@
 #include "bake_support.h"
 #include "brdfbake/integrate/smith_lambda.h"
 #include "brdfbake/physics/charlie.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
 
-TableSpec sheen_spec(SheenVisibility vis, std::vector<int> size) {
-  TableSpec s = test::node_spec(TableKind::sheen, std::move(size));
+Job sheen_spec(SheenVisibility vis, std::vector<int> size) {
+  Job s = test::node_spec("sheen", std::move(size));
   s.distribution = Distribution::charlie;
   s.visibility = vis;
   return s;
-}
-
-int level_named(const std::string& name) {
-  const auto& l = quadrature_ladder();
-  for (int i = 0; i < static_cast<int>(l.size()); ++i) {
-    if (l[i].name == name) return i;
-  }
-  return -1;
 }
 
 /// The generic numeric Lambda of integrate/smith_lambda.h (not the table's own Charlie rule).
@@ -162,7 +154,7 @@ TEST(SheenTable, AshikhminIsFilamentsClothChannel) {
 
 TEST(SheenTable, GrazingColumnInClosedFormAndContinuous) {
   for (SheenVisibility vis : {SheenVisibility::smith, SheenVisibility::ashikhmin, SheenVisibility::gltf_fit}) {
-    TableSpec s = sheen_spec(vis, {2, 5});
+    Job s = sheen_spec(vis, {2, 5});
     const Table t = bake(s);
     for (int j = 1; j < 5; ++j) {
       const double r = t.axes[1].parameter_at(j), k = 1 / r;
@@ -203,7 +195,7 @@ TEST(SheenTable, GltfFitClampsTheWholeVAsTheViewerDoes) {
 
 TEST(SheenTable, FiniteAndBoundedEverywhereIncludingTheEdges) {
   for (SheenVisibility vis : {SheenVisibility::smith, SheenVisibility::ashikhmin, SheenVisibility::gltf_fit}) {
-    TableSpec s = sheen_spec(vis, {17, 17});
+    Job s = sheen_spec(vis, {17, 17});
     const Table t = bake(s);  // node grid: mu = 0 and 1, r = 0 and 1 included
     for (int j = 0; j < 17; ++j) {
       for (int i = 0; i < 17; ++i) {
@@ -222,27 +214,27 @@ TEST(SheenTable, FiniteAndBoundedEverywhereIncludingTheEdges) {
 
 TEST(SheenTable, ErrorEstimateIsHonest) {
   for (SheenVisibility vis : {SheenVisibility::gltf_fit, SheenVisibility::ashikhmin, SheenVisibility::smith}) {
-    TableSpec s = sheen_spec(vis, {12, 12});
+    Job s = sheen_spec(vis, {12, 12});
     s.grid = Grid::texel_center;  // Filament's and glTF's axes: texel centres, perceptual r
     s.roughness = Mapping::squared;
-    s.quadrature_level = level_named("fine");
+    s.quadrature_level = Level::finest;
     const Table truth = bake(s);
     EXPECT_LT(truth.max_error(), 5e-8) << name(vis);
-    for (const char* level : {"draft", "single"}) {
-      s.quadrature_level = level_named(level);
+    for (const Level level : {Level::draft, Level::fine}) {
+      s.quadrature_level = level;
       const Table a = bake(s);
       int honest = 0;
       for (size_t n = 0; n < a.values.size(); ++n) {
         honest += std::abs(a.values[n] - truth.values[n]) <= a.error[n] + truth.error[n];
       }
-      EXPECT_GE(honest, 0.95 * a.values.size()) << name(vis) << " " << level;
-      EXPECT_GT(a.max_error(), truth.max_error()) << name(vis) << " " << level;
+      EXPECT_GE(honest, 0.95 * a.values.size()) << name(vis) << " " << name(level);
+      EXPECT_GT(a.max_error(), truth.max_error()) << name(vis) << " " << name(level);
     }
   }
 }
 
 TEST(SheenTable, AutoMeetsTheFloatTolerance) {
-  TableSpec s = sheen_spec(SheenVisibility::gltf_fit, {32, 32});
+  Job s = sheen_spec(SheenVisibility::gltf_fit, {32, 32});
   s.method = Method::automatic;
   const Table t = bake(s);
   EXPECT_LE(t.max_error(), 1e-7);
@@ -250,7 +242,7 @@ TEST(SheenTable, AutoMeetsTheFloatTolerance) {
 }
 
 TEST(G1Table, CharlieIsTheNumericLambda) {
-  TableSpec s = test::node_spec(TableKind::g1, {9, 5}, Masking::height_correlated, Distribution::charlie);
+  Job s = test::node_spec("g1", {9, 5}, Masking::height_correlated, Distribution::charlie);
   const Table t = bake(s);
   for (int j = 1; j < 5; ++j) {
     for (int i = 1; i < 9; ++i) {
@@ -265,7 +257,7 @@ TEST(G1Table, CharlieIsTheNumericLambda) {
 }
 
 TEST(G1Table, CharlieByMonteCarlo) {
-  TableSpec s = test::node_spec(TableKind::g1, {5, 3}, Masking::height_correlated, Distribution::charlie);
+  Job s = test::node_spec("g1", {5, 3}, Masking::height_correlated, Distribution::charlie);
   s.method = Method::mc;
   s.mc.sampler = Sampler::uniform;
   s.mc.samples = 1 << 14;

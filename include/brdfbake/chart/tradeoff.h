@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
+#include "brdfbake/tables/kind.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -22,7 +23,7 @@ struct ChartOptions {
 /// One method of the chart: a spec template and the sample counts (or levels) it climbs.
 struct ChartMethod {
   std::string label;     ///< e.g. "quadrature", "mc vndf-caps sobol", "peers: ndf hammersley float"
-  TableSpec spec;        ///< kind, size and model are set per kind
+  Job spec;        ///< kind, size and model are set per kind
   std::vector<int> ladder;  ///< Monte Carlo samples per texel, or quadrature levels
   bool heatmap = false;  ///< write the |error| map at the peer-typical 1024 samples (or level q1)
 };
@@ -46,7 +47,7 @@ struct ChartResult {
 };
 
 /// The methods charted for a kind.
-std::vector<ChartMethod> chart_methods(TableKind kind, bool quick);
+std::vector<ChartMethod> chart_methods(const KindInfo& kind, bool quick);
 
 /// Runs the chart.
 ChartResult run_chart(const ChartOptions& options);

@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "brdfbake/integrate/estimate.h"
+#include "brdfbake/integrate/level.h"
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/constants.h"
 
@@ -134,7 +135,6 @@ struct QuadratureOrder {
 
 /// A rule of the accuracy ladder.
 struct QuadratureLevel {
-  const char* name;
   QuadratureOrder order;
   /// Its max error estimate over the 128 x 128 DFG table (height-correlated GGX, perceptual
   /// roughness, texel centres), as measured: a guide for choosing a level, not a bound for other
@@ -142,8 +142,12 @@ struct QuadratureLevel {
   double dfg_estimate;
 };
 
-/// The ladder, from the cheapest rule to the most accurate: cost falls as the estimate grows.
-std::span<const QuadratureLevel> quadrature_levels();
+/// The rule at each level of the ladder (integrate/level.h): cost falls as the estimate grows.
+const PerLevel<QuadratureLevel>& quadrature_levels();
+
+/// The half-vector rule of a level, built once and shared by every table and thread.
+class HalfVectorQuadrature;
+const HalfVectorQuadrature& half_vector_rule(Level level);
 
 /// An integrand provides `static constexpr int channels`, a `Profile` type (GgxProfile or
 /// BeckmannProfile: p_s, s_cap, s_divisor, phi_strip, float_rows) and `row(mu, alpha)`, returning

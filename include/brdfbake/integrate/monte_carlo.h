@@ -13,19 +13,11 @@
 
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/integrate/estimate.h"
+#include "brdfbake/integrate/mc_settings.h"
 #include "brdfbake/integrate/point_sets.h"
 #include "brdfbake/integrate/sampling.h"
 
 namespace brdfbake {
-
-struct McSettings {
-  Sampler sampler = Sampler::vndf_caps;
-  PointSet points = PointSet::sobol;
-  int samples = 1024;          ///< per texel, over all replicas
-  int replicas = 8;            ///< independent randomisations (1: no randomisation, no estimate)
-  uint64_t seed = 1;           ///< with the texel's index, fixes every point
-  bool single_precision = false;  ///< evaluate each sample in float, as GPU bakers do
-};
 
 /// Samples between two checks for a stop request (integrate/cancel.h): well under a millisecond.
 inline constexpr int stop_check_samples = 4096;

@@ -8,15 +8,10 @@
 #include <cstdint>
 #include <string_view>
 
+#include "brdfbake/integrate/mc_settings.h"
+
 namespace brdfbake {
 
-enum class PointSet {
-  hammersley,  ///< (i / N, radical inverse of i in base 2); randomised by a digital shift
-  sobol,       ///< Sobol' (first three dimensions), Owen-scrambled (Burley 2020)
-  prng,        ///< independent uniform numbers from a counter-based hash (SplitMix64)
-};
-
-std::string_view name(PointSet p);
 
 /// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit hash.
 inline uint64_t mix64(uint64_t x) {

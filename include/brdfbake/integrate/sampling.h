@@ -8,21 +8,10 @@
 #include <cmath>
 #include <string_view>
 
+#include "brdfbake/integrate/mc_settings.h"
+
 namespace brdfbake {
 
-/// How a Monte Carlo estimator picks directions.
-enum class Sampler {
-  uniform,       ///< l uniform on the hemisphere, pdf 1 / (2 pi)
-  cosine,        ///< l cosine-distributed, pdf n.l / pi
-  ndf,           ///< h from D(h) (n.h): UE4, Filament, LearnOpenGL, glTF-IBL-Sampler
-  vndf,          ///< h from the visible normals, Heitz 2018 ("Sampling the GGX Distribution of
-                 ///< Visible Normals", JCGT 7(4)): GGX only
-  vndf_caps,     ///< the same distribution by spherical caps (Dupuy & Benyoub 2023): GGX only
-  vndf_bounded,  ///< bounded VNDF (Eto & Tokuyoshi 2023): fewer reflections below the horizon;
-                 ///< GGX reflection only
-};
-
-std::string_view name(Sampler s);
 
 template <class Real>
 struct Vec3 {

@@ -28,6 +28,7 @@
 
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/integrate/estimate.h"
+#include "brdfbake/integrate/level.h"
 
 namespace brdfbake {
 
@@ -65,5 +66,13 @@ double lambda_phi_integral(double mu, const LambdaNode& node);
 /// Lambda(mu) of `ndf` and its error estimate. Lambda(1) = 0; at mu = 0 Lambda is infinite and
 /// the caller must not ask.
 Estimate<1> lambda_numeric(const IsotropicNdf& ndf, double mu, LambdaOrder order = {});
+
+/// mu Lambda(mu) of the Charlie sheen NDF of roughness r (physics/charlie.h), which has no closed
+/// form, by Gauss-Legendre panels graded towards its horizon lobe at the two orders of `order`.
+Estimate<1> charlie_mu_lambda(double mu, double r, const LambdaOrder& order);
+
+/// The orders of the numeric Lambda at each level (max estimate over the 64 x 64 GGX g1 table:
+/// 8/5 7.5e-6, 10/7 5.2e-8, 12/9 3.2e-10, 16/12 3.9e-11, 24/20 3.1e-13).
+inline constexpr PerLevel<LambdaOrder> lambda_orders{{8, 5}, {10, 7}, {10, 7}, {12, 9}, {16, 12}, {24, 20}};
 
 }  // namespace brdfbake

@@ -8,7 +8,7 @@
 
 #include "brdfbake/io/diff.h"
 #include "brdfbake/io/preview.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -29,7 +29,7 @@ std::vector<double> parse_c_include(const std::string& text, const std::string& 
 
 /// Compares every file `spec` lists for the baked table `t` (as the writers would store it, previews
 /// drawn with `preview`) with its copy in `golden_dir`; a missing copy goes to out.one_sided.
-void check_table(const Table& t, const TableSpec& spec, const std::string& golden_dir, const DiffTolerance& tol,
+void check_table(const Table& t, const TableOutput& spec, const std::string& golden_dir, const DiffTolerance& tol,
                  const PreviewOptions& preview, PathDiff& out);
 
 /// Throws ReadError "nothing to compare" if `d` compared no file and found none missing.

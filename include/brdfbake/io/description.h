@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {

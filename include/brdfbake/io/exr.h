@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {

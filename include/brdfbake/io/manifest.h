@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -14,7 +14,7 @@ namespace brdfbake {
 /// One table of a bake and the files written for it (paths as written).
 struct ManifestTable {
   const Table* table;
-  const TableSpec* spec;
+  const TableOutput* spec;
   std::vector<std::string> files;  ///< in the order of spec->formats
 };
 

@@ -8,6 +8,7 @@
 
 #include "brdfbake/physics/beckmann.h"
 #include "brdfbake/physics/ggx.h"
+#include "brdfbake/util/enum_names.h"
 
 namespace brdfbake {
 
@@ -22,18 +23,15 @@ enum class Masking {
   schlick_k,          ///< UE4 IBL: G1 = mu / (mu (1 - k) + k), k = alpha / 2 (Karis 2013, p. 3)
 };
 
-inline std::string_view name(Distribution d) {
-  return d == Distribution::ggx ? "ggx" : d == Distribution::beckmann ? "beckmann" : "charlie";
-}
+inline constexpr EnumNames distribution_names{std::pair{Distribution::ggx, std::string_view("ggx")},
+                                              std::pair{Distribution::beckmann, std::string_view("beckmann")},
+                                              std::pair{Distribution::charlie, std::string_view("charlie")}};
+inline constexpr EnumNames masking_names{std::pair{Masking::height_correlated, std::string_view("height-correlated")},
+                                         std::pair{Masking::separable, std::string_view("separable")},
+                                         std::pair{Masking::schlick_k, std::string_view("schlick-k")}};
 
-inline std::string_view name(Masking m) {
-  switch (m) {
-    case Masking::height_correlated: return "height-correlated";
-    case Masking::separable: return "separable";
-    case Masking::schlick_k: return "schlick-k";
-  }
-  return "?";
-}
+inline std::string_view name(Distribution d) { return distribution_names(d); }
+inline std::string_view name(Masking m) { return masking_names(m); }
 
 /// D(m) of the chosen distribution for cos_m = n.m.
 inline double D(Distribution d, double cos_m, double alpha) {

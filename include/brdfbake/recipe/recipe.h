@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
+#include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 
@@ -19,7 +20,7 @@ struct RecipeError : std::runtime_error {
 struct Recipe {
   std::string path;
   std::string output_dir = "out";  ///< relative to the current directory
-  std::vector<TableSpec> tables;
+  std::vector<TableJob> tables;
 };
 
 /// Parses and validates a recipe file.

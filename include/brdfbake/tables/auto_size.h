@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "brdfbake/integrate/parallel.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -51,7 +51,7 @@ struct AutoSizeObserver {
 };
 
 /// Bakes `spec` (auto_size set) at the smallest sufficient size; records the choice.
-Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress, const AutoSizeObserver& observer = {});
+Table bake_auto_size(const Job& spec, const ProgressFn& progress, const AutoSizeObserver& observer = {});
 
 /// The note for one measured size of the search: "64x64 float: lookup error 3.1e-04 > 1e-04;
 /// falling like 1/N^2, about 256x256 meets it; next 128x128", or "... <= 1e-04: chosen".

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "brdfbake/util/enum_names.h"
+
 namespace brdfbake {
 
 /// Where the samples of an axis of N entries sit on the unit interval.
@@ -49,8 +51,14 @@ struct Axis {
   friend bool operator==(const Axis&, const Axis&) = default;
 };
 
-std::string name(Grid g);
-std::string name(Mapping m);
+inline constexpr EnumNames grid_names{std::pair{Grid::texel_center, std::string_view("texel-center")},
+                                      std::pair{Grid::node, std::string_view("node")}};
+inline constexpr EnumNames mapping_names{std::pair{Mapping::linear, std::string_view("linear")},
+                                         std::pair{Mapping::squared, std::string_view("squared")},
+                                         std::pair{Mapping::f0_sqrt, std::string_view("f0-sqrt")}};
+
+inline std::string name(Grid g) { return std::string(grid_names(g)); }
+inline std::string name(Mapping m) { return std::string(mapping_names(m)); }
 /// The mapping of name(m); "linear" for anything else.
 Mapping mapping_named(const std::string& s);
 

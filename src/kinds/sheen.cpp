@@ -26,7 +26,6 @@
 // Lambda interpolated on the panel's own nodes (panel_nodes). The clamp of gltf_fit puts a kink
 // in W where V = 1 (clamp_kinks): a texel splits the panels holding one there. Two orders on the
 // same panels give the value and the estimate; mu = 0 and r = 0 are closed forms.
-#include "brdfbake/tables/sheen.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,8 +38,9 @@
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/integrate/smith_lambda.h"
 #include "brdfbake/physics/charlie.h"
-#include "brdfbake/tables/bake.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/keys.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/expected_error.h"
 
 namespace brdfbake {
 
@@ -52,14 +52,9 @@ struct SheenOrder {
   int n_mu_high, n_mu_low, n_phi_high, n_phi_low, cone_levels;
 };
 
-/// The orders matched to each rung of the ladder (tables/ladder.h), by its name.
-SheenOrder sheen_order(const std::string& level) {
-  if (level == "draft") return {6, 4, 6, 4, 2};
-  if (level == "half" || level == "float") return {8, 5, 8, 5, 3};
-  if (level == "single") return {10, 7, 10, 7, 4};
-  if (level == "default") return {12, 9, 12, 9, 6};
-  return {16, 12, 16, 12, 8};
-}
+/// The orders at each level of the ladder.
+constexpr PerLevel<SheenOrder> sheen_orders{
+    {6, 4, 6, 4, 2}, {8, 5, 8, 5, 3}, {8, 5, 8, 5, 3}, {10, 7, 10, 7, 4}, {12, 9, 12, 9, 6}, {16, 12, 16, 12, 8}};
 
 /// The phi rule on [0, pi] with its weights doubled (phi and -phi): cos^2(phi / 2) per node.
 struct PhiRule {
@@ -169,37 +164,11 @@ struct Row {
 
 }  // namespace
 
-Estimate<1> charlie_mu_lambda(double mu, double r, const LambdaOrder& order) {
-  Estimate<1> e;
-  if (mu >= 1) return e;
-  const double sin_o = std::sqrt(sin2_of(mu)), theta_k = std::atan2(mu, sin_o), span = pi / 2 - theta_k;
-  // D's horizon lobe has width ~ 1 / sqrt(k) in theta, 1 / (2 sqrt(k) span) in y near y = 1.
-  const double finest = std::clamp(0.25 * std::sqrt(r) / span, 0x1p-12, 0.5);
-  const std::vector<Panel> panels = graded_panels(0, 1, 1, finest, 0.5);
-  const int n[2] = {order.n_high, order.n_low};
-  double sum[2] = {0, 0};
-  for (int o = 0; o < 2; ++o) {
-    const Rule1D rule = composite(gauss_legendre(n[o]), panels);
-    for (int i = 0; i < rule.size(); ++i) {
-      const double y = rule.x[i], above = span * y * y;  // theta - theta_k
-      const double sin_t = std::sin(theta_k + above), cos_t = std::cos(theta_k + above);
-      // A - B = sin(theta - theta_k) and A + B = cos(theta - theta_o) (see smith_lambda.h).
-      const double a_minus_b = std::sin(above), a_plus_b = cos_t * mu + sin_t * sin_o;
-      const double root = std::sqrt(std::max(0.0, a_minus_b * a_plus_b)), b = mu * cos_t;
-      const double g = 2 * (root - b * std::atan2(root, b));
-      sum[o] += rule.w[i] * 2 * span * y * charlie::D_sin2(sin_t * sin_t, r) * g * sin_t;
-    }
-  }
-  e.value[0] = sum[0];
-  e.error[0] = std::abs(sum[0] - sum[1]) + 32 * 0x1p-53 * sum[0];
-  return e;
-}
-
 namespace {
 
-Row make_row(const TableSpec& spec, double r, double finest0, const SheenOrder& o) {
+Row make_row(const Job& spec, double r, double finest0, const SheenOrder& o) {
   Row row{r, 0.5 / r, (2 + 1 / r) / (2 * pi), cone_row(r), mu_l_panels(finest0), {}, {o.n_mu_high, o.n_mu_low}};
-  const LambdaOrder& lambda_order = quadrature_ladder()[spec.level()].lambda;
+  const LambdaOrder& lambda_order = lambda_orders[spec.level()];
   for (int k = 0; k < 2; ++k) {
     const Rule1D rule = composite(gauss_legendre(row.n[k]), row.panels);
     for (int i = 0; i < rule.size(); ++i) {
@@ -232,7 +201,7 @@ std::vector<Panel> split_at(const std::vector<Panel>& panels, const std::vector<
 /// P(mu_l) ~ |mu_l - mu|^(1/r + 1); split at the kinks of W inside it (`kinks`, ascending).
 /// Lambda there: the exact one interpolated on the panel's own nodes (analytic inside it), the
 /// fit in closed form.
-std::vector<LightNode> panel_nodes(const TableSpec& spec, const Row& row, int k, int p, double mu, int cone_levels,
+std::vector<LightNode> panel_nodes(const Job& spec, const Row& row, int k, int p, double mu, int cone_levels,
                                    const std::vector<double>& kinks, const std::vector<double>& bary) {
   const Panel& panel = row.panels[p];
   const double focus = std::clamp(mu, panel.a, panel.b), h = panel.b - panel.a;
@@ -323,7 +292,7 @@ struct TexelRules {
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
 /// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
-Estimate<1> sheen_texel(const TableSpec& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
+Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
   const double s = std::sqrt(sin2_of(v.mu));
   double sum[2] = {0, 0}, lambda_part = 0;
   // P(mu_l) ~ |mu_l - mu|^(k + 1) integrates to a singular part ~ w^(k + 2): the level's halvings
@@ -387,14 +356,14 @@ double finest_light_panel(const Table& t) {
 }
 
 /// The view-side terms at mu > 0.
-ViewTerms view_terms(const TableSpec& spec, double mu, double r) {
+ViewTerms view_terms(const Job& spec, double mu, double r) {
   if (spec.visibility == SheenVisibility::gltf_fit) return {mu, mu * charlie::Lambda_fit(mu, r), 0};
   if (spec.visibility == SheenVisibility::ashikhmin) return {mu, 0, 0};
-  const Estimate<1> e = charlie_mu_lambda(mu, r, quadrature_ladder()[spec.level()].lambda);
+  const Estimate<1> e = charlie_mu_lambda(mu, r, lambda_orders[spec.level()]);
   return {mu, e.value[0], e.error[0] / mu};
 }
 
-void describe(Table& t, const TableSpec& spec, const SheenOrder& o) {
+void describe(Table& t, const Job& spec, const SheenOrder& o) {
   const std::string vis = spec.visibility == SheenVisibility::ashikhmin
                               ? "f = D V, V = 1 / (4 (n.l + n.v - n.l n.v)) (Neubelt & Pettineo 2013; Filament's cloth DFG)"
                           : spec.visibility == SheenVisibility::smith
@@ -415,21 +384,15 @@ void describe(Table& t, const TableSpec& spec, const SheenOrder& o) {
                      "value at " + std::to_string(o.n_mu_high) + " x " + std::to_string(o.n_phi_high) +
                      " nodes per panel, error estimate = |value - the same panels at " + std::to_string(o.n_mu_low) +
                      " x " + std::to_string(o.n_phi_low) + "| + Lambda's estimate + rounding; n.v = 0 and "
-                     "r = 0 in closed form (level " + quadrature_ladder()[spec.level()].name + ")"});
+                     "r = 0 in closed form (level " + name(spec.level()) + ")"});
 }
 
-}  // namespace
-
-Table bake_sheen(const TableSpec& spec, const ProgressFn& progress) {
-  if (spec.method == Method::mc) {
-    throw std::invalid_argument("table '" + spec.name + "': kind sheen has no Monte Carlo estimator: use method = "
-                                "\"quadrature\" or \"auto\"");
-  }
+Table bake(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "sheen",
-                       {spec_mu_axis(spec), spec_roughness_axis(spec)},
+                       {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1])},
                        {{"E", "Charlie sheen directional albedo with F = 1: integral of f_sheen(v, l) n.l dl (visibility " +
                                   name(spec.visibility) + ")"}});
-  const SheenOrder o = sheen_order(quadrature_ladder()[spec.level()].name);
+  const SheenOrder& o = sheen_orders[spec.level()];
   const TexelRules rules{{phi_rules(o.n_phi_high), phi_rules(o.n_phi_low)},
                          {barycentric_weights(o.n_mu_high), barycentric_weights(o.n_mu_low)},
                          o.cone_levels};
@@ -473,5 +436,35 @@ Table bake_sheen(const TableSpec& spec, const ProgressFn& progress) {
   }
   return t;
 }
+
+void read_options(KeySource& keys, Job& job) {
+  job.visibility = keys.choice("visibility", sheen_visibility_names, SheenVisibility::gltf_fit);
+}
+
+std::vector<std::string> channels(const Job&) { return {"E"}; }
+
+/// The Smith visibility's albedo is energy-bounded; the glTF fit and Neubelt's are not models
+/// that conserve energy, and have no bound.
+double upper_bound(const Job& job, const std::string&) { return job.visibility == SheenVisibility::smith ? 1.0 : INFINITY; }
+
+Attributes model_attributes(const Job& job) {
+  return {{"distribution", std::string(name(job.distribution))}, {"visibility", name(job.visibility)}};
+}
+
+constexpr Distribution distributions[] = {Distribution::charlie};
+
+}  // namespace
+
+extern const KindInfo sheen_kind{
+    .name = "sheen",
+    .engine_layout = true,
+    .distributions = distributions,
+    .read_options = read_options,
+    .channels = channels,
+    .bake = bake,
+    .upper_bound = upper_bound,
+    .model_attributes = model_attributes,
+    .expected_error = dfg_expected_error(),
+};
 
 }  // namespace brdfbake

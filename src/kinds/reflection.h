@@ -25,8 +25,9 @@
 #include "brdfbake/physics/fresnel.h"
 #include "brdfbake/physics/ggx.h"
 #include "brdfbake/physics/microfacet.h"
-#include "brdfbake/tables/ladder.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/expected_error.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake::reflection {
@@ -206,8 +207,14 @@ void with_integrand(Distribution d, Masking m, Fn&& fn) {
 }
 
 
-/// The method as the file's self-description states it, for a quadrature level (tables/ladder.h).
-std::string method_description(int level);
+/// The method as the file's self-description states it, for a quadrature level.
+std::string method_description(Level level);
+
+/// The NDFs of the reflection kinds, GGX the default.
+inline constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
+
+/// The reflection model of the file's self-description: distribution and masking.
+Attributes model_attributes(const Job& job);
 
 /// Relative cost of a column at mu, for the progress line: grazing columns need more phi panels.
 inline double column_cost(double mu) { return 1 + std::max(0.0, -std::log2(std::max(mu, 1e-6))); }
@@ -238,7 +245,7 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void integrate_column(
 /// Fills a 2-D (mu, roughness) table with the integrals of `Weights` for the spec's model by the
 /// quadrature.
 template <class Weights>
-void fill_table_by_quadrature(Table& t, const TableSpec& spec, const ProgressFn& progress) {
+void fill_table_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   std::vector<double> alphas;
   std::vector<int> rows;
   for (int j = 0; j < t.height(); ++j) {

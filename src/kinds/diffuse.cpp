@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/diffuse.h"
+// Kind diffuse: the pre-integrated renormalised Disney diffuse albedo (Burley 2012; Lagarde & de
+// Rousiers 2014, "Moving Frostbite to PBR", listing 1), Frostbite's third DFG channel.
 
 #include <algorithm>
 #include <array>
@@ -11,7 +12,8 @@
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/constants.h"
 #include "brdfbake/physics/disney.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/expected_error.h"
 
 namespace brdfbake {
 
@@ -31,13 +33,8 @@ struct DiffuseOrder {
 /// symmetric about pi/2 the integrand is a polynomial of degree 8 in mu_l (F_D90 is linear in
 /// l.v = mu_l mu_v + sin_l sin_v cos(phi)), which 5 nodes integrate exactly; the phi rule is what
 /// converges (cos^2 phi on [0, pi]), so the orders grow mostly in phi.
-std::array<DiffuseOrder, 2> diffuse_orders(const std::string& level) {
-  if (level == "draft") return {{{5, 5}, {4, 4}}};
-  if (level == "half" || level == "float") return {{{6, 6}, {5, 5}}};
-  if (level == "single") return {{{6, 7}, {5, 6}}};
-  if (level == "default") return {{{7, 9}, {6, 8}}};
-  return {{{8, 12}, {6, 10}}};  // fine
-}
+constexpr PerLevel<std::array<DiffuseOrder, 2>> diffuse_orders{
+    {{{5, 5}, {4, 4}}}, {{{6, 6}, {5, 5}}}, {{{6, 6}, {5, 5}}}, {{{6, 7}, {5, 6}}}, {{{7, 9}, {6, 8}}}, {{{8, 12}, {6, 10}}}};
 
 /// One light direction of the rule: n.l, sin(theta_l), cos(phi_l) and the weight of Fr there.
 struct LightNode {
@@ -77,14 +74,12 @@ std::string method_text(const std::string& level, const std::array<DiffuseOrder,
          " nodes| + 64 ulp of max(Fd, 1) (level " + level + ")";
 }
 
-}  // namespace
-
-Table bake_diffuse(const TableSpec& spec, const ProgressFn& progress) {
+Table bake(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "diffuse",
-                       {spec_mu_axis(spec), spec_roughness_axis(spec)},
+                       {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1])},
                        {diffuse_channel});
-  const std::string level = quadrature_ladder()[spec.level()].name;
-  const std::array<DiffuseOrder, 2> orders = diffuse_orders(level);
+  const std::string level = name(spec.level());
+  const std::array<DiffuseOrder, 2>& orders = diffuse_orders[spec.level()];
   const std::vector<LightNode> high = light_nodes(orders[0]), low = light_nodes(orders[1]);
   parallel_items(
       t.width(),
@@ -103,5 +98,26 @@ Table bake_diffuse(const TableSpec& spec, const ProgressFn& progress) {
   t.attributes.push_back({"method", method_text(level, orders)});
   return t;
 }
+
+std::vector<std::string> channels(const Job&) { return {"Fd"}; }
+
+/// The renormalised Disney diffuse peaks at 1.024 (r = 1, grazing view): 1.1 catches a broken
+/// integrand without flagging the model.
+double upper_bound(const Job&, const std::string&) { return 1.1; }
+
+/// The distribution key is accepted (a combined table's channels share it) and not used.
+constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
+
+}  // namespace
+
+extern const KindInfo diffuse_kind{
+    .name = "diffuse",
+    .engine_layout = true,
+    .distributions = distributions,
+    .channels = channels,
+    .bake = bake,
+    .upper_bound = upper_bound,
+    .expected_error = dfg_expected_error(),
+};
 
 }  // namespace brdfbake

@@ -10,7 +10,7 @@
 
 #include "brdfbake/integrate/monte_carlo.h"
 #include "brdfbake/integrate/sampling.h"
-#include "brdfbake/tables/reflection.h"
+#include "kinds/reflection.h"
 
 namespace brdfbake::reflection {
 
@@ -130,7 +130,7 @@ Estimate<Weights::count> monte_carlo_texel(const McSettings& mc, Distribution d,
 /// Fills a 2-D (mu, roughness) table with the integrals of `Weights` for the spec's model by
 /// Monte Carlo with the spec's settings.
 template <class Weights>
-void fill_table_by_monte_carlo(Table& t, const TableSpec& spec, const ProgressFn& progress) {
+void fill_table_by_monte_carlo(Table& t, const Job& spec, const ProgressFn& progress) {
   parallel_items(t.width(), [&](int i) {
     const double mu = t.axes[0].parameter_at(i);
     for (int j = 0; j < t.height(); ++j) {
@@ -144,7 +144,7 @@ void fill_table_by_monte_carlo(Table& t, const TableSpec& spec, const ProgressFn
 
 /// Fills a reflection table by the spec's method.
 template <class Weights>
-void fill_table(Table& t, const TableSpec& spec, const ProgressFn& progress) {
+void fill_table(Table& t, const Job& spec, const ProgressFn& progress) {
   if (spec.method == Method::mc) return fill_table_by_monte_carlo<Weights>(t, spec, progress);
   fill_table_by_quadrature<Weights>(t, spec, progress);
 }
@@ -153,6 +153,6 @@ void fill_table(Table& t, const TableSpec& spec, const ProgressFn& progress) {
 std::string monte_carlo_description(const McSettings& mc);
 
 /// Records the method that filled a reflection table (its short name and its description).
-void describe_method(Table& t, const TableSpec& spec);
+void describe_method(Table& t, const Job& spec);
 
 }  // namespace brdfbake::reflection

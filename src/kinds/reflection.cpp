@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/reflection_mc.h"
+#include "kinds/reflection_mc.h"
 
 namespace brdfbake::reflection {
 
-std::string method_description(int level) {
+std::string method_description(Level level) {
   const QuadratureOrder& o = half_vector_rule(level).order();
   return "deterministic quadrature over the half vector in double precision: Gauss-Legendre "
          "panels in s = ln(tan(theta_h) / alpha) ending at the n.l = 0 edge and graded towards it, "
@@ -11,7 +11,7 @@ std::string method_description(int level) {
          std::to_string(o.n_s_high) + " nodes per panel and " + std::to_string(o.n_phi_high) +
          " steps per unit strip, error estimate = |value - the same panels at " +
          std::to_string(o.n_s_low) + " nodes and " + std::to_string(o.n_phi_low) +
-         " steps| + bounds for skipped layers + rounding (level " + quadrature_ladder()[level].name + ")";
+         " steps| + bounds for skipped layers + rounding (level " + name(level) + ")";
 }
 
 std::string monte_carlo_description(const McSettings& mc) {
@@ -23,10 +23,23 @@ std::string monte_carlo_description(const McSettings& mc) {
          "standard error of the replica means";
 }
 
-void describe_method(Table& t, const TableSpec& spec) {
+void describe_method(Table& t, const Job& spec) {
   const bool mc = spec.method == Method::mc;
   t.method = mc ? "mc" : "quadrature";
   t.attributes.push_back({"method", mc ? monte_carlo_description(spec.mc) : method_description(spec.level())});
 }
 
+Attributes model_attributes(const Job& job) {
+  return {{"distribution", std::string(name(job.distribution))}, {"masking", std::string(name(job.masking))}};
+}
+
 }  // namespace brdfbake::reflection
+
+namespace brdfbake {
+
+const PerLevel<double>& dfg_expected_error() {
+  static const PerLevel<double> e = per_level([](Level l) { return quadrature_levels()[l].dfg_estimate; });
+  return e;
+}
+
+}  // namespace brdfbake

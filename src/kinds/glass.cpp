@@ -7,7 +7,7 @@
 // acos(...) for each c. The inner rule in psi ends exactly at those edges; the outer rule in c
 // is split where an edge appears (a square-root point, removed by clustering the nodes there) and
 // graded towards the NDF's lobe at h = n (c = mu, psi = 0).
-#include "brdfbake/tables/glass.h"
+#include "kinds/glass.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +18,10 @@
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/dielectric.h"
 #include "brdfbake/physics/fresnel.h"
-#include "brdfbake/tables/bake.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/keys.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/expected_error.h"
+#include "kinds/ior_keys.h"
 
 namespace brdfbake {
 
@@ -31,10 +33,8 @@ constexpr double eps = 0x1p-53;
 struct Orders {
   int high, low;
 };
-Orders orders_at(int level) {
-  static constexpr Orders orders[] = {{5, 3}, {6, 4}, {7, 5}, {8, 6}, {10, 8}, {14, 11}};
-  return orders[std::clamp(level, 0, 5)];
-}
+constexpr PerLevel<Orders> glass_orders{{5, 3}, {6, 4}, {7, 5}, {8, 6}, {10, 8}, {14, 11}};
+Orders orders_at(Level level) { return glass_orders[level]; }
 
 /// Everything one texel's integrand needs.
 struct Texel {
@@ -291,7 +291,7 @@ namespace {
 
 /// glass_albedo, without its error estimate (about half the work at the production level) unless
 /// `with_error`.
-Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta, int level, bool with_error) {
+Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta, Level level, bool with_error) {
   Estimate<2> e;
   if (alpha == 0) {  // a smooth interface: the mirror and Snell's direction
     const double f = eta == 1 ? 0 : fresnel::dielectric(std::clamp(mu, 0.0, 1.0), eta);  // F(0) = 1 but at eta = 1
@@ -322,21 +322,21 @@ Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta,
 
 }  // namespace
 
-Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, int level) {
+Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
   return albedo(model, mu, alpha, eta, level, true);
 }
 
-GlassModel glass_model(const TableSpec& spec) {
+GlassModel glass_model(const Job& spec) {
   return {spec.distribution, spec.masking, spec.transmission, false, spec.smooth_refraction_within};
 }
 
-double glass_eta(const TableSpec& spec, double ior) { return spec.side == GlassSide::enter ? ior : 1 / ior; }
+double glass_eta(const Job& spec, double ior) { return spec.side == GlassSide::enter ? ior : 1 / ior; }
 
 namespace {
 
 /// The IOR axis of a glass table. Entering, its parameter is the relative eta; leaving, the
 /// relative eta is 1 / IOR, and the axis says so.
-Axis ior_axis_of(const TableSpec& spec, int size) {
+Axis ior_axis_of(const Job& spec, int size) {
   Axis a = spec.ior;
   a.size = size;
   if (spec.side == GlassSide::leave) a.name = "IOR (leaving: relative eta = 1 / IOR)", a.parameter = "IOR";
@@ -350,7 +350,7 @@ void store(Table& t, size_t texel, const Estimate<2>& e) {
   t.error[3 * texel + 2] = e.error[0] + e.error[1] + eps * t.values[3 * texel + 2];
 }
 
-std::string rule_description(int level) {
+std::string rule_description(Level level) {
   const Orders o = orders_at(level);
   return "deterministic quadrature over the microfacet normal h in double precision, polar "
          "coordinates about v (c = v.h, azimuth psi): Gauss-Legendre panels in c split at total "
@@ -358,7 +358,7 @@ std::string rule_description(int level) {
          "appear (nodes clustered there), graded towards the NDF lobe at h = n; in psi panels "
          "ending exactly at those horizons and graded towards psi = 0; value at " +
          std::to_string(o.high) + " nodes per panel, error estimate = max |value - the same panels at " +
-         std::to_string(o.low) + " or " + std::to_string(o.low - 1) + " nodes| + rounding (level " + quadrature_ladder()[level].name + ")";
+         std::to_string(o.low) + " or " + std::to_string(o.low - 1) + " nodes| + rounding (level " + name(level) + ")";
 }
 
 /// The refraction masking G2_T of a form, written out with its source.
@@ -376,7 +376,7 @@ std::string transmission_form(TransmissionMasking m) {
   return "?";
 }
 
-void describe(Table& t, const TableSpec& spec, const std::string& method) {
+void describe(Table& t, const Job& spec, const std::string& method) {
   t.method = "quadrature";
   t.attributes.push_back({"method", method});
   t.attributes.push_back({"transmission_masking.form", transmission_form(spec.transmission)});
@@ -393,7 +393,6 @@ void describe(Table& t, const TableSpec& spec, const std::string& method) {
                                     "dh over h whose mirror direction is above the horizon, E_T = integral (1 - F) G2_T D "
                                     "(v.h) / mu dh over h refracting below it; exact dielectric Fresnel with total "
                                     "internal reflection"});
-  if (spec.method == Method::mc) t.warnings.push_back("method mc is not available for " + t.kind + ": baked by quadrature");
 }
 
 const std::vector<Channel> albedo_channels{
@@ -415,7 +414,7 @@ Rule1D mu_rule(const Rule1D& gl, double alpha, double eta) {
 
 /// 2 integral E(mu) mu dmu of both parts at one outer order; the inner estimates add up in the
 /// error (if `with_error`: the lower outer order needs only values).
-Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, double eta, int level, bool with_error) {
+Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, double eta, Level level, bool with_error) {
   Estimate<2> sum;
   for (int i = 0; i < outer.size(); ++i) {
     throw_if_stopped();  // per node (a texel's albedo): one average can take minutes at the finest level
@@ -428,7 +427,7 @@ Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double al
   return sum;
 }
 
-Estimate<2> glass_average(const GlassModel& m, double alpha, double eta, int level) {
+Estimate<2> glass_average(const GlassModel& m, double alpha, double eta, Level level) {
   const Orders o = orders_at(level);
   const Estimate<2> high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, eta, level, true);
   const Estimate<2> low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, eta, level, false);
@@ -440,15 +439,14 @@ Estimate<2> glass_average(const GlassModel& m, double alpha, double eta, int lev
   return e;
 }
 
-}  // namespace
-
-Table bake_glass(const TableSpec& spec, const ProgressFn& progress) {
+Table bake_glass(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "glass",
-                       {spec_mu_axis(spec), spec_roughness_axis(spec),
+                       {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1]),
                         ior_axis_of(spec, spec.size[2])},
                        albedo_channels);
   const GlassModel m = glass_model(spec);
-  const int nx = t.width(), ny = t.height(), level = spec.level();
+  const int nx = t.width(), ny = t.height();
+  const Level level = spec.level();
   parallel_items(nx * ny * t.depth(), [&](int i) {
     const int x = i % nx, y = i / nx % ny, z = i / nx / ny;
     const double eta = glass_eta(spec, t.axes[2].parameter_at(z));
@@ -458,14 +456,15 @@ Table bake_glass(const TableSpec& spec, const ProgressFn& progress) {
   return t;
 }
 
-Table bake_glass_eavg(const TableSpec& spec, const ProgressFn& progress) {
+Table bake_glass_eavg(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "glass_eavg",
                        {roughness_axis(spec.size[0], spec.grid, spec.roughness), ior_axis_of(spec, spec.size[1])},
                        {{"E_R_avg", "2 integral_0^1 E_R(mu) mu dmu"},
                         {"E_T_avg", "2 integral_0^1 E_T(mu) mu dmu"},
                         {"E_avg", "2 integral_0^1 E(mu) mu dmu, E = E_R + E_T"}});
   const GlassModel m = glass_model(spec);
-  const int nx = t.width(), level = spec.level();
+  const int nx = t.width();
+  const Level level = spec.level();
   parallel_items(nx * t.height(), [&](int i) {
     const double eta = glass_eta(spec, t.axes[1].parameter_at(i / nx));
     store(t, i, glass_average(m, t.axes[0].parameter_at(i % nx), eta, level));
@@ -476,5 +475,69 @@ Table bake_glass_eavg(const TableSpec& spec, const ProgressFn& progress) {
                     " nodes per panel; estimate = their difference + the inner estimates), E by " + rule_description(level));
   return t;
 }
+
+/// transmission_masking (the old name "uncorrelated" is refused: it said G1(i) G1(o) while the
+/// form was pbrt's), side, smooth_refraction_within and the IOR axis.
+void read_options(KeySource& keys, Job& job) {
+  if (keys.text("transmission_masking") == "uncorrelated") {
+    keys.fail("transmission_masking", keys.key_in("transmission_masking") +
+                                          " is 'uncorrelated', a name no longer used (it computed 1 / (1 + Lambda_i + Lambda_o)): "
+                                          "expected " + KeySource::one_of(transmission_masking_names.names()) +
+                                          " (\"pbrt-cycles\" is that form, \"separable\" is G1(i) G1(o))");
+  }
+  job.transmission = keys.choice("transmission_masking", transmission_masking_names, TransmissionMasking::height_correlated);
+  const std::string form = keys.key_in("smooth_refraction_within") + " must be a number in [0, 1) (Cycles: 1e-4)";
+  if (const auto v = keys.number("smooth_refraction_within", form); v) {
+    if (!(*v >= 0 && *v < 1)) keys.fail("smooth_refraction_within", form);
+    job.smooth_refraction_within = *v;
+  }
+  job.side = keys.choice("side", glass_side_names, GlassSide::enter);
+  read_ior_axis(keys, job, true);
+}
+
+std::vector<std::string> glass_channels(const Job&) { return {"E_R", "E_T", "E"}; }
+std::vector<std::string> glass_eavg_channels(const Job&) { return {"E_R_avg", "E_T_avg", "E_avg"}; }
+
+Attributes model_attributes(const Job& job) {
+  return {{"distribution", std::string(name(job.distribution))},
+          {"masking", std::string(name(job.masking))},
+          {"transmission_masking", name(job.transmission)},
+          {"side", name(job.side)}};
+}
+
+constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
+
+/// Glass estimates run ~100x the DFG's at the same level (16^3 Cycles table: 3e-8 at
+/// production), so that auto does not bake the cheaper rungs only to discard them.
+PerLevel<double> expected_error() {
+  return per_level([](Level l) { return 100 * dfg_expected_error()[l]; });
+}
+
+}  // namespace
+
+/// Two kinds in one file: glass_eavg averages glass's own albedo integrator over mu.
+extern const KindInfo glass_kind{
+    .name = "glass",
+    .dimensions = 3,
+    .axes_text = "a 3-D table over (NoV, roughness, IOR)",
+    .engine_layout = true,
+    .distributions = distributions,
+    .read_options = read_options,
+    .channels = glass_channels,
+    .bake = bake_glass,
+    .model_attributes = model_attributes,
+    .expected_error = expected_error(),
+};
+
+extern const KindInfo glass_eavg_kind{
+    .name = "glass_eavg",
+    .axes_text = "a 2-D table over (roughness, IOR)",
+    .distributions = distributions,
+    .read_options = read_options,
+    .channels = glass_eavg_channels,
+    .bake = bake_glass_eavg,
+    .model_attributes = model_attributes,
+    .expected_error = expected_error(),
+};
 
 }  // namespace brdfbake

@@ -24,7 +24,7 @@ Tap tap(const Axis& a, double x) {
   return {std::clamp(i, 0, a.size - 1), std::clamp(i + 1, 0, a.size - 1), u - fl};
 }
 
-constexpr int max_size = 4096;
+constexpr int max_size = max_table_size;
 
 }  // namespace
 
@@ -99,22 +99,22 @@ std::string auto_size_note(const std::vector<int>& size, Precision storage, doub
   return s + "; falling like 1/N^2, about " + size_text(at) + " meets it; next " + size_text(next);
 }
 
-Table bake_auto_size(const TableSpec& spec, const ProgressFn& progress, const AutoSizeObserver& observer) {
+Table bake_auto_size(const Job& spec, const ProgressFn& progress, const AutoSizeObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   const bool one_d = spec.size.size() == 1;
-  TableSpec s = spec;
+  Job s = spec;
   s.auto_size = false;
   // The integration error must stay well inside the lookup budget.
   s.tolerance = std::min(spec.effective_tolerance(), spec.lookup_tolerance / 100);
   auto sized = [&](int n, Grid grid) {
-    TableSpec r = s;
+    Job r = s;
     r.size = one_d ? std::vector<int>{n} : std::vector<int>{n, n};
     r.grid = grid;
     return r;
   };
   std::vector<double> history;
   for (int n = 4;; n *= 2) {
-    const TableSpec trial = sized(n, spec.grid), reference = sized(4 * n + 1, Grid::node);
+    const Job trial = sized(n, spec.grid), reference = sized(4 * n + 1, Grid::node);
     const auto reporter = [&](const std::string& stage) { return observer.stage ? observer.stage(stage) : progress; };
     Table t = bake(trial, reporter("trial " + size_text(trial.size)));
     const Table truth = bake(reference, reporter("reference " + size_text(reference.size) + " for " + size_text(trial.size)));

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/g1.h"
+// Kind g1: the Smith Lambda(mu, alpha) and G1 = 1 / (1 + Lambda) of any isotropic microfacet
+// profile (Heitz 2014, "Understanding the Masking-Shadowing Function"), by numeric integration.
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +12,7 @@
 #include "brdfbake/integrate/smith_lambda.h"
 #include "brdfbake/physics/charlie.h"
 #include "brdfbake/physics/microfacet.h"
-#include "brdfbake/tables/ladder.h"
-#include "brdfbake/tables/reflection_mc.h"
-#include "brdfbake/tables/sheen.h"
+#include "kinds/reflection_mc.h"
 
 namespace brdfbake {
 
@@ -71,14 +70,14 @@ double largest_stored(Precision p) {
 /// width sqrt(r) at the horizon: sqrt(r) and r); below the coverage threshold the estimate is
 /// raised to Lambda's own size, alpha / mu (Charlie: 1 / mu), as it cannot be trusted. There is
 /// no sampler of the Charlie NDF: sampler = "ndf" with it is refused.
-Estimate<1> lambda_estimate(const TableSpec& spec, double mu, double alpha, uint64_t texel) {
+Estimate<1> lambda_estimate(const Job& spec, double mu, double alpha, uint64_t texel) {
   if (spec.method != Method::mc && spec.distribution == Distribution::charlie) {
-    Estimate<1> e = charlie_mu_lambda(mu, alpha, quadrature_ladder()[spec.level()].lambda);
+    Estimate<1> e = charlie_mu_lambda(mu, alpha, lambda_orders[spec.level()]);
     e.value[0] /= mu, e.error[0] /= mu;
     return e;
   }
   if (spec.method != Method::mc) {
-    return lambda_numeric(ndf_of(spec.distribution, alpha), mu, quadrature_ladder()[spec.level()].lambda);
+    return lambda_numeric(ndf_of(spec.distribution, alpha), mu, lambda_orders[spec.level()]);
   }
   const McSettings& mc = spec.mc;
   const bool charlie = spec.distribution == Distribution::charlie;
@@ -94,12 +93,10 @@ Estimate<1> lambda_estimate(const TableSpec& spec, double mu, double alpha, uint
   return e;
 }
 
-}  // namespace
-
-Table bake_g1(const TableSpec& spec, const ProgressFn& progress) {
+Table bake(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(
       spec.name, "g1",
-      {spec_mu_axis(spec), spec_roughness_axis(spec)},
+      {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1])},
       {{"Lambda", "Smith Lambda(mu) = (1/mu) integral <-v.m>_+ D(m) dm (projected-area constraint)"},
        {"G1", "Smith masking G1 = 1 / (1 + Lambda)"}});
   std::mutex lock;
@@ -138,14 +135,14 @@ Table bake_g1(const TableSpec& spec, const ProgressFn& progress) {
     t.attributes.push_back({"method", "Lambda = (1/mu) integral <-v.m>_+ D(m) dm by " +
                                           reflection::monte_carlo_description(spec.mc)});
   } else {
-    const LambdaOrder& o = quadrature_ladder()[spec.level()].lambda;
+    const LambdaOrder& o = lambda_orders[spec.level()];
     const std::string panels = closed_form ? "panels graded from the kink at theta_m = pi/2 - theta_v"
                                            : "in y with theta_m = theta_k + (pi/2 - theta_k) y^2 from the kink "
                                              "theta_k = pi/2 - theta_v, panels graded towards the horizon (Charlie)";
     t.attributes.push_back({"method", "Lambda by Gauss-Legendre over theta_m of D(m) times the closed-form "
                                       "phi integral of <-v.m>_+, " + panels + "; error estimate = |" + std::to_string(o.n_high) +
                                       " - " + std::to_string(o.n_low) + " nodes per panel| (level " +
-                                      quadrature_ladder()[spec.level()].name + ")"});
+                                      name(spec.level()) + ")"});
   }
   if (closed_form) {
     t.attributes.push_back({"closed_form_max_deviation", format_number(deviation, 3)});
@@ -160,5 +157,31 @@ Table bake_g1(const TableSpec& spec, const ProgressFn& progress) {
   }
   return t;
 }
+
+std::vector<std::string> channels(const Job&) { return {"Lambda", "G1"}; }
+
+/// G1 is at most 1; Lambda has no bound.
+double upper_bound(const Job&, const std::string& channel) { return channel == "G1" ? 1.0 : INFINITY; }
+
+Attributes model_attributes(const Job& job) { return {{"distribution", std::string(name(job.distribution))}}; }
+
+constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann, Distribution::charlie};
+
+}  // namespace
+
+extern const KindInfo g1_kind{
+    .name = "g1",
+    .monte_carlo = true,
+    .auto_size = true,
+    .engine_layout = true,
+    .distributions = distributions,
+    .channels = channels,
+    .bake = bake,
+    .upper_bound = upper_bound,
+    .model_attributes = model_attributes,
+    // Max estimate over the 64 x 64 GGX table with integrate/smith_lambda.h's lambda_orders.
+    .expected_error = {7.5e-6, 5.2e-8, 5.2e-8, 3.2e-10, 3.9e-11, 3.1e-13},
+    .mc_needs_back_facing_normals = true,
+};
 
 }  // namespace brdfbake

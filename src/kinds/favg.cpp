@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/favg.h"
+// Kind favg: the cosine-weighted average Fresnel reflectance F_avg = 2 integral F(mu) mu dmu
+// (Kulla & Conty 2017) over an IOR (exact dielectric) or over F0 (Schlick).
 
 #include <algorithm>
 #include <array>
@@ -8,7 +9,9 @@
 
 #include "brdfbake/integrate/gauss_legendre.h"
 #include "brdfbake/physics/fresnel.h"
-#include "brdfbake/tables/ladder.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/expected_error.h"
+#include "kinds/ior_keys.h"
 
 namespace brdfbake {
 
@@ -25,9 +28,9 @@ const Channel favg_channel{"F_avg", "cosine-weighted average Fresnel reflectance
 Rule1D favg_rule(int n) { return composite(gauss_legendre(n), graded_panels(0, 1, 0, 0x1p-30, 0.25)); }
 
 /// Gauss-Legendre nodes per panel (value, then error reference) at each ladder level: E_avg's
-/// outer orders plus two, as F_avg's integrand is cheap and the production level then reaches
-/// ~1e-14 next to eta = 1, where the branch points come closest.
-std::array<int, 2> favg_orders(const QuadratureLadderLevel& level) { return {level.outer_high + 2, level.outer_low + 2}; }
+/// outer orders (eavg.cpp) plus two, as F_avg's integrand is cheap and the production level then
+/// reaches ~1e-14 next to eta = 1, where the branch points come closest.
+constexpr PerLevel<std::array<int, 2>> favg_orders{{7, 5}, {8, 6}, {8, 6}, {9, 7}, {10, 8}, {14, 12}};
 
 template <class F>
 double rule_sum(const Rule1D& rule, F f) {
@@ -54,30 +57,27 @@ double favg_schlick(const Rule1D& rule, double f0) {
 }
 
 /// The table's axis: spec.ior as the recipe fills it (IOR, or F0 over [0, 1] for Schlick).
-Axis favg_axis(const TableSpec& spec) {
+Axis favg_axis(const Job& spec) {
   Axis a = spec.ior;
   if (spec.fresnel == FresnelModel::schlick && a.parameter != "F0") a = Axis{"F0", "F0", Mapping::linear, spec.grid, 0};
   a.size = spec.size[0];
   return a;
 }
 
-std::string method_text(const TableSpec& spec, const QuadratureLadderLevel& level) {
-  const std::array<int, 2> orders = favg_orders(level);
+std::string method_text(const Job& spec) {
+  const std::array<int, 2>& orders = favg_orders[spec.level()];
   const std::string rule = "Gauss-Legendre on panels graded towards 0 from 2^-30; error estimate = |" +
                            std::to_string(orders[0]) + " - " + std::to_string(orders[1]) +
-                           " nodes per panel| + 64 ulp of 1 (level " + level.name + ")";
+                           " nodes per panel| + 64 ulp of 1 (level " + name(spec.level()) + ")";
   if (spec.fresnel == FresnelModel::schlick) return "F_avg = 2 integral_0^1 F mu dmu, F Schlick's, in mu by " + rule;
   return "F_avg = 2 integral_0^1 F mu dmu, F exact unpolarised dielectric Fresnel: for eta >= 1 in mu; for eta < 1 "
          "split at the critical cosine mu_c, F = 1 below it (mu_c^2 exactly), above it in t = cos_t (mu dmu = "
          "eta^2 t dt); by " + rule;
 }
 
-}  // namespace
-
-Table bake_favg(const TableSpec& spec, const ProgressFn& progress) {
+Table bake(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "favg", {favg_axis(spec)}, {favg_channel});
-  const QuadratureLadderLevel& level = quadrature_ladder()[spec.level()];
-  const std::array<int, 2> orders = favg_orders(level);
+  const std::array<int, 2>& orders = favg_orders[spec.level()];
   const Rule1D high = favg_rule(orders[0]), low = favg_rule(orders[1]);
   const bool schlick = spec.fresnel == FresnelModel::schlick;
   const auto favg = [schlick](const Rule1D& rule, double p) {
@@ -93,9 +93,43 @@ Table bake_favg(const TableSpec& spec, const ProgressFn& progress) {
     if (schlick) deviation = std::max(deviation, std::abs(value - (20 * p + 1) / 21));
     if (progress) progress((i + 1.0) / t.width());
   }
-  t.attributes.push_back({"method", method_text(spec, level)});
+  t.attributes.push_back({"method", method_text(spec)});
   if (schlick) t.attributes.push_back({"closed_form_max_deviation", format_number(deviation, 3)});
   return t;
 }
+
+/// fresnel, and the axis: an IOR range (dielectric, default [1/3, 3]) or F0 over [0, 1] (Schlick).
+void read_options(KeySource& keys, Job& job) {
+  job.fresnel = keys.choice("fresnel", fresnel_model_names, FresnelModel::dielectric);
+  if (job.fresnel == FresnelModel::schlick) {
+    for (const char* key : {"ior", "ior_mapping"}) {
+      if (keys.has(key)) keys.fail(key, keys.key_in(key) + ": fresnel = \"schlick\" tabulates over F0 in [0, 1], not over an IOR");
+    }
+    job.ior = Axis{"F0", "F0", Mapping::linear, job.grid, 0};
+  }
+  if (job.fresnel == FresnelModel::dielectric) job.ior.lo = 1.0 / 3, job.ior.hi = 3;
+  read_ior_axis(keys, job, false);
+}
+
+std::vector<std::string> channels(const Job&) { return {"F_avg"}; }
+
+Attributes model_attributes(const Job& job) { return {{"fresnel", name(job.fresnel)}}; }
+
+/// The distribution key is accepted (a combined table's channels share it) and not used.
+constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
+
+}  // namespace
+
+extern const KindInfo favg_kind{
+    .name = "favg",
+    .dimensions = 1,
+    .axes_text = "a 1-D table over IOR or F0",
+    .distributions = distributions,
+    .read_options = read_options,
+    .channels = channels,
+    .bake = bake,
+    .model_attributes = model_attributes,
+    .expected_error = dfg_expected_error(),
+};
 
 }  // namespace brdfbake

@@ -1,16 +1,25 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/energy.h"
-
+// Kind eavg: the cosine-weighted average albedo E_avg(alpha) = 2 integral_0^1 E(mu) mu dmu
+// (Kulla & Conty 2017), by an outer Gauss-Legendre rule in mu over the quadrature's E.
 #include <algorithm>
 #include <cmath>
 
-#include "brdfbake/tables/reflection_mc.h"
+#include "kinds/reflection_mc.h"
 
 namespace brdfbake {
 
 namespace {
 
 const Channel albedo{"E", "directional albedo with F = 1: integral of f_ss(v, l) n.l dl"};
+
+/// Gauss-Legendre nodes per panel of the outer rule in mu (value, estimate).
+struct OuterOrders {
+  int high, low;
+};
+
+/// Matched to the half-vector rule of each level: over the 32-entry table with the default
+/// inner rule, 5/3 7e-7, 6/4 1.7e-8, 7/5 4.9e-10, 8/6 1.1e-10, where the inner rule takes over.
+constexpr PerLevel<OuterOrders> outer_orders{{5, 3}, {6, 4}, {6, 4}, {7, 5}, {8, 6}, {12, 10}};
 
 /// The outer rule over mu in [0, 1] at `n` nodes per panel, panels graded towards 0 (ratio 2)
 /// down to `finest`: 2 mu E(mu) has a mu^2 ln(mu) term at mu = 0 and, for small alpha, a dip of
@@ -27,25 +36,12 @@ double finest_mu_panel(const Axis& roughness) {
   return std::clamp(smallest / 4, 0x1p-30, 0x1p-10);
 }
 
-}  // namespace
-
-Table bake_energy(const TableSpec& spec, const ProgressFn& progress) {
-  Table t = make_table(spec.name, "energy",
-                       {spec_mu_axis(spec), spec_roughness_axis(spec)},
-                       {albedo});
-  reflection::fill_table<reflection::Albedo>(t, spec, progress);
-  reflection::describe_method(t, spec);
-  return t;
-}
-
-namespace {
-
 /// E_avg by the outer Gauss-Legendre rule in mu over the quadrature's E.
-void eavg_by_quadrature(Table& t, const TableSpec& spec, const ProgressFn& progress) {
+void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   const Axis& roughness = t.axes[0];
   const double finest = finest_mu_panel(roughness);
-  const QuadratureLadderLevel& level = quadrature_ladder()[spec.level()];
-  const Rule1D outer[2] = {mu_rule(level.outer_high, finest), mu_rule(level.outer_low, finest)};
+  const OuterOrders& level = outer_orders[spec.level()];
+  const Rule1D outer[2] = {mu_rule(level.high, finest), mu_rule(level.low, finest)};
   const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
   // E at every outer node of both orders: an E table whose columns are those nodes.
   std::vector<Axis> nodes_axis{Axis{"NoV", "mu", Mapping::linear, Grid::node, 2}, roughness};
@@ -82,13 +78,13 @@ void eavg_by_quadrature(Table& t, const TableSpec& spec, const ProgressFn& progr
     t.error_at(j, 0, 0) = std::abs(sum[0] - sum[1]) + inner + 64 * 0x1p-53 * sum[0];
   }
   t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels "
-                                    "graded towards mu = 0 (" + std::to_string(level.outer_high) + " and " +
-                                        std::to_string(level.outer_low) + " nodes per panel), E by " +
+                                    "graded towards mu = 0 (" + std::to_string(level.high) + " and " +
+                                        std::to_string(level.low) + " nodes per panel), E by " +
                                         reflection::method_description(spec.level())});
 }
 
 /// E_avg by Monte Carlo in (mu, direction): mu = sqrt(u0) has pdf 2 mu, which cancels the weight.
-void eavg_by_monte_carlo(Table& t, const TableSpec& spec, const ProgressFn& progress) {
+void eavg_by_monte_carlo(Table& t, const Job& spec, const ProgressFn& progress) {
   reflection::with_arithmetic(spec.mc, [&](auto real) {
     using Real = decltype(real);
     reflection::with_masking_form<Real>(spec.distribution, spec.masking, [&](auto form) {
@@ -109,9 +105,7 @@ void eavg_by_monte_carlo(Table& t, const TableSpec& spec, const ProgressFn& prog
                                         reflection::monte_carlo_description(spec.mc)});
 }
 
-}  // namespace
-
-Table bake_eavg(const TableSpec& spec, const ProgressFn& progress) {
+Table bake(const Job& spec, const ProgressFn& progress) {
   const Axis roughness = roughness_axis(spec.size[0], spec.grid, spec.roughness);
   Table t = make_table(spec.name, "eavg", {roughness},
                        {{"E_avg", "cosine-weighted average albedo 2 integral_0^1 E(mu) mu dmu"}});
@@ -123,5 +117,22 @@ Table bake_eavg(const TableSpec& spec, const ProgressFn& progress) {
   }
   return t;
 }
+
+std::vector<std::string> channels(const Job&) { return {"E_avg"}; }
+
+}  // namespace
+
+extern const KindInfo eavg_kind{
+    .name = "eavg",
+    .dimensions = 1,
+    .axes_text = "a 1-D table over roughness",
+    .monte_carlo = true,
+    .distributions = reflection::distributions,
+    .channels = channels,
+    .bake = bake,
+    .model_attributes = reflection::model_attributes,
+    // Measured on the 32-entry table with the outer orders above.
+    .expected_error = {5.5e-6, 7.0e-7, 5.1e-7, 5.3e-9, 1.1e-10, 3.5e-14},
+};
 
 }  // namespace brdfbake

@@ -4,9 +4,9 @@
 #pragma once
 
 #include "brdfbake/integrate/estimate.h"
-#include "brdfbake/integrate/parallel.h"
+#include "brdfbake/integrate/level.h"
 #include "brdfbake/physics/microfacet.h"
-#include "brdfbake/tables/spec.h"
+#include "brdfbake/tables/job.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -31,14 +31,11 @@ struct GlassModel {
 /// The flux albedo of reflection (value[0]) and transmission (value[1]) at mu = n.v, GGX or
 /// Beckmann width alpha and relative IOR eta = n_t / n_i, by the quadrature of glass.cpp at ladder
 /// level `level`, with its error estimates.
-Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, int level);
+Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level);
 
 /// The interface a glass or glass_eavg spec asks for.
-GlassModel glass_model(const TableSpec& spec);
+GlassModel glass_model(const Job& spec);
 /// The relative eta = n_t / n_i at an IOR of the spec's IOR axis: IOR entering, 1 / IOR leaving.
-double glass_eta(const TableSpec& spec, double ior);
-
-Table bake_glass(const TableSpec& spec, const ProgressFn& progress);
-Table bake_glass_eavg(const TableSpec& spec, const ProgressFn& progress);
+double glass_eta(const Job& spec, double ior);
 
 }  // namespace brdfbake

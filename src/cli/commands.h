@@ -11,14 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/io/diff.h"
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake::cli {
 
 /// Bad input: the message is printed as one line and the exit code is 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : UserError {
+  using UserError::UserError;
 };
 
 struct BakeOptions {

@@ -6,11 +6,10 @@
 #include <csignal>
 #include <iostream>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/integrate/cancel.h"
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/input_file.h"
-#include "brdfbake/io/reader.h"
 #include "brdfbake/recipe/recipe.h"
+#include "brdfbake/tables/table.h"
 #include "brdfbake/version.h"
 #include "commands.h"
 
@@ -46,12 +45,6 @@ void catch_stop_signals() {
   sigemptyset(&stop.sa_mask);
   stop.sa_flags = 0;
   for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &stop, nullptr);
-}
-
-/// Bad input of any kind (recipe, option, file, output): one line, exit code 2.
-int bad_input(const std::string& verb, const std::exception& e) {
-  std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
-  return 2;
 }
 
 }  // namespace
@@ -130,16 +123,9 @@ int main(int argc, char** argv) {
   } catch (const brdfbake::Interrupted& e) {
     std::cerr << "brdfbake " << verb << ": " << e.what() << ": stopped; no file was left half-written\n";
     return 128 + e.signal;
-  } catch (const brdfbake::RecipeError& e) {
-    return bad_input(verb, e);
-  } catch (const brdfbake::OutputError& e) {
-    return bad_input(verb, e);
-  } catch (const brdfbake::ReadError& e) {
-    return bad_input(verb, e);
-  } catch (const brdfbake::InputError& e) {
-    return bad_input(verb, e);
-  } catch (const brdfbake::cli::UsageError& e) {
-    return bad_input(verb, e);
+  } catch (const brdfbake::UserError& e) {  // bad input of any kind (recipe, option, file, output): one line
+    std::cerr << "brdfbake " << verb << ": " << brdfbake::one_line(e.what()) << "\n";
+    return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "brdfbake " << verb << ": internal error: " << brdfbake::one_line(e.what()) << "\n";
     return 1;

@@ -13,11 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
+
 namespace brdfbake {
 
 /// An output could not be written (unwritable directory, full disk, ...): bad input, exit 2.
-struct OutputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct OutputError : UserError {
+  using UserError::UserError;
 };
 
 /// Whether a directory entry's `name` is one of brdfbake's temporaries,

@@ -10,12 +10,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "brdfbake/errors.h"
+
 namespace brdfbake {
 
 /// An input that cannot be read as one: missing, a directory, larger than its cap, a read error.
 /// The message is one line, starting with the path.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct InputError : UserError {
+  using UserError::UserError;
 };
 
 /// An input file opened for reading; `what` names it in messages ("the recipe file").

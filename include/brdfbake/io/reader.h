@@ -8,14 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
 
 /// A file that cannot be read as a table: missing, truncated, corrupt, not a table, NaN values.
 /// The message is one line, starting with the file's path.
-struct ReadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ReadError : UserError {
+  using UserError::UserError;
 };
 
 /// The most a file's header may make a reader allocate (values of all channels): 4096^3 floats'

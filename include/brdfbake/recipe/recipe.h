@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/tables/spec.h"
 
 namespace brdfbake {
 
 /// A malformed recipe: the message is one line, "FILE:LINE: what is wrong".
-struct RecipeError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RecipeError : UserError {
+  using UserError::UserError;
 };
 
 struct Recipe {

@@ -51,7 +51,6 @@ add_library(brdfbake_core
   src/tables/ladder.cpp
   src/tables/auto_size.cpp
   src/recipe/recipe.cpp
-  src/chart/tradeoff.cpp
   src/io/atomic_file.cpp
   src/io/output_dir.cpp
   src/io/description.cpp
@@ -81,9 +80,14 @@ configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
 
+# The speed/accuracy chart (`brdfbake chart`): a tool of its own, not part of the installed library.
+add_library(brdfbake_chart STATIC tools/chart/tradeoff.cpp)
+target_include_directories(brdfbake_chart PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(brdfbake_chart PUBLIC brdfbake_core)
+
 add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_command.cpp src/cli/chart_command.cpp
   src/cli/file_commands.cpp src/cli/progress.cpp)
-target_link_libraries(brdfbake PRIVATE brdfbake_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(brdfbake PRIVATE brdfbake_core brdfbake_chart CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -13,7 +13,7 @@
 #include <iostream>
 #include <thread>
 
-#include "brdfbake/chart/tradeoff.h"
+#include "chart/tradeoff.h"
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
 #include "brdfbake/recipe/presets.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/chart/tradeoff.h"
+#include "chart/tradeoff.h"
 
 #include <algorithm>
 #include <cctype>

@@ -68,6 +68,7 @@ add_library(brdfbake_core
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp
+  src/pipeline/bake_recipe.cpp
 )
 add_library(brdfbake::brdfbake ALIAS brdfbake_core)
 target_include_directories(brdfbake_core PUBLIC

@@ -8,11 +8,14 @@
 //   }
 //   brdfbake::Table golden = brdfbake::read_table("golden/dfg.exr");  // EXR or KTX2
 //   bool same = brdfbake::diff_tables(golden, t, {}).equal();
+//   brdfbake::BakeReport b = brdfbake::bake_recipe(r, {});          // what `brdfbake bake` does
 #pragma once
 
+#include "brdfbake/errors.h"
 #include "brdfbake/io/diff.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
+#include "brdfbake/pipeline.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/spec.h"

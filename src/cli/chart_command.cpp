@@ -16,18 +16,13 @@
 #include "chart/tradeoff.h"
 #include "brdfbake/integrate/cancel.h"
 #include "brdfbake/io/atomic_file.h"
+#include "brdfbake/pipeline.h"
 #include "brdfbake/recipe/presets.h"
 #include "commands.h"
 
 extern char** environ;
 
 namespace brdfbake::cli {
-
-std::unique_ptr<tbb::global_control> thread_limit(int threads) {
-  if (threads < 0) throw UsageError("-j " + std::to_string(threads) + ": the thread count must be 0 (all cores) or more");
-  if (threads == 0) return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
-}
 
 namespace {
 

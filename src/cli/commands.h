@@ -4,9 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <tbb/global_control.h>
 
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,7 +61,7 @@ struct DiffCommand {
   std::string heatmap;
 };
 
-int run_bake(BakeOptions o, CLI::App* command);
+int run_bake(const BakeOptions& o, CLI::App* command);
 int run_diff(const DiffCommand& o);
 int run_chart(const ChartCommand& o);
 int run_inspect(const InspectOptions& o);
@@ -75,8 +73,5 @@ void add_tolerance_options(CLI::App* cmd, DiffTolerance& t);
 void add_colour_options(CLI::App* cmd, PreviewOptions& p);
 /// Prints the report; the exit code: 0 equal within tolerance, 1 different.
 int report_diff(const PathDiff& d, bool json);
-
-/// Limits oneTBB to `threads` workers for the lifetime of the returned object (0: all cores).
-std::unique_ptr<tbb::global_control> thread_limit(int threads);
 
 }  // namespace brdfbake::cli

@@ -8,10 +8,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/tables/auto_size.h"
-#include "brdfbake/tables/bake.h"
-
 namespace brdfbake::cli {
 
 std::string human_duration(double seconds) {
@@ -65,30 +61,6 @@ void ProgressLine::note(const std::string& line) {
   end_line();
   std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
-}
-
-namespace {
-
-Table bake_observed(const TableSpec& spec, ProgressLine& progress) {
-  if (!spec.auto_size) return bake(spec, progress.reporter(spec.name));
-  AutoSizeObserver observer;
-  observer.stage = [&](const std::string& stage) { return progress.reporter(spec.name + " (size = auto, " + stage + ")", "measuring"); };
-  observer.log = [&](const std::string& line) { progress.note("brdfbake bake: table '" + spec.name + "': size = auto: " + line); };
-  // bake() hands a size = "auto" spec to the search; the observer is what it adds.
-  return bake_auto_size(spec, {}, observer);
-}
-
-}  // namespace
-
-Table bake_with_progress(const TableSpec& spec, ProgressLine& progress) {
-  try {
-    return bake_observed(spec, progress);
-  } catch (const Interrupted&) {
-    // Every file of a bake appears at its end, together, so a stop while baking keeps none of it.
-    progress.note("brdfbake bake: stopped while baking table '" + spec.name +
-                  "'; nothing of this bake was written, the output directory is as it was");
-    throw;
-  }
 }
 
 }  // namespace brdfbake::cli

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: MIT
 // What a running bake shows a person on stderr: the progress line of each table (and of each trial
-// of a size = "auto" search), notes above it, and what an interrupted bake kept.
+// of a size = "auto" search) and notes above it.
 #pragma once
 
 #include <string>
 
 #include "brdfbake/integrate/parallel.h"
-#include "brdfbake/tables/spec.h"
-#include "brdfbake/tables/table.h"
 
 namespace brdfbake::cli {
 
@@ -42,10 +40,5 @@ class ProgressLine {
   bool shown_ = false;
   size_t width_ = 0;  ///< the length of the line shown
 };
-
-/// Bakes `spec` with the progress line: a size = "auto" table shows each trial size as a stage
-/// of its own and notes the lookup error measured at each before the next, larger one starts.
-/// Stopped (SIGINT, SIGTERM), it notes that nothing of the bake was kept, and rethrows.
-Table bake_with_progress(const TableSpec& spec, ProgressLine& progress);
 
 }  // namespace brdfbake::cli

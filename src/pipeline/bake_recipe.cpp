@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+#include "brdfbake/pipeline.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "brdfbake/integrate/cancel.h"
+#include "brdfbake/io/atomic_file.h"
+#include "brdfbake/io/check.h"
+#include "brdfbake/io/manifest.h"
+#include "brdfbake/io/output_dir.h"
+#include "brdfbake/io/writer.h"
+#include "brdfbake/tables/auto_size.h"
+#include "brdfbake/tables/bake.h"
+
+namespace brdfbake {
+
+namespace {
+
+using Specs = std::vector<const TableSpec*>;
+
+/// The tables `names` selects, in the recipe's order, or all of them.
+Specs select_tables(const Recipe& recipe, const std::vector<std::string>& names) {
+  const std::set<std::string> only(names.begin(), names.end());
+  Specs specs;
+  for (const TableSpec& s : recipe.tables) {
+    if (only.empty() || only.count(s.name)) specs.push_back(&s);
+  }
+  for (const std::string& name : only) {
+    const auto named = [&](const TableSpec* s) { return s->name == name; };
+    if (std::none_of(specs.begin(), specs.end(), named)) throw UserError("--only " + name + ": no table of that name in " + recipe.path);
+  }
+  return specs;
+}
+
+/// What a bake will write, and what writes each: the tables' files, the manifest, the report.
+std::vector<PlannedFile> planned_files(const BakeReport& r, const Specs& specs) {
+  std::vector<PlannedFile> files;
+  for (const TableSpec* spec : specs) {
+    for (Format f : spec->formats) files.push_back({output_path(*spec, f, r.output_dir), "table '" + spec->name + "' (" + name(f) + ")"});
+  }
+  files.push_back({r.manifest, "the manifest"});
+  if (!r.report.empty()) files.push_back({r.report, "--report"});
+  return files;
+}
+
+bool makes_preview(const TableSpec* spec) { return std::count(spec->formats.begin(), spec->formats.end(), Format::png) > 0; }
+
+void check_report_directory(const std::string& report) {
+  const std::string report_dir = std::filesystem::path(report).parent_path().string();
+  check_writable_directory(report_dir.empty() ? "." : report_dir);
+}
+
+/// Every precondition of the writing, checked before baking (found now, not after a long bake):
+/// no two outputs are one file, the previews' colour config, display and view exist, and no file
+/// the bake would replace is read-only, a link or named too long (all before anything is created);
+/// then the output directory exists, is locked for this bake until the commit and takes files;
+/// last, with the lock held, the temporaries of a killed bake are removed.
+std::unique_ptr<DirectoryLock> prepare_output(const BakeReport& r, const Specs& specs, const PreviewOptions& preview) {
+  const std::vector<PlannedFile> files = planned_files(r, specs);
+  check_distinct(files);
+  if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(preview);
+  for (const PlannedFile& f : files) check_replaceable(f.path);  // again at the commit
+  ensure_directory(r.output_dir);
+  auto lock = std::make_unique<DirectoryLock>(r.output_dir);
+  check_writable_directory(r.output_dir);
+  if (!r.report.empty()) check_report_directory(r.report);
+  remove_stale_temporaries(r.output_dir);
+  return lock;
+}
+
+/// A check: what must hold before baking. The previews' colour config (previews are compared
+/// byte for byte); a report file is writable and none of the golden files (it would replace one).
+void prepare_check(const BakeReport& r, const Specs& specs, const PipelineOptions& o) {
+  if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(o.preview);
+  if (r.report.empty()) return;
+  std::error_code ec;
+  const std::filesystem::path report = std::filesystem::weakly_canonical(r.report, ec);
+  for (const TableSpec* spec : specs) {
+    for (Format f : spec->formats) {
+      const std::string golden = output_path(*spec, f, o.check);
+      if (!ec && report == std::filesystem::weakly_canonical(golden, ec)) {
+        throw UserError("--report " + r.report + ": is the golden file " + golden + " that --check compares");
+      }
+    }
+  }
+  check_replaceable(r.report);
+  check_report_directory(r.report);
+}
+
+/// Bakes `spec`, telling `observer` its progress and the notes of a size = "auto" search. A stop
+/// while baking is noted (every file of a bake appears at its end, so none is kept) and rethrown.
+Table bake_observed(const TableSpec& spec, const PipelineObserver& observer) {
+  const auto stage = [&](const std::string& label, const std::string& when_done) {
+    return observer.stage ? observer.stage(label, when_done) : ProgressFn{};
+  };
+  const auto note = [&](const std::string& line) {
+    if (observer.note) observer.note(line);
+  };
+  try {
+    if (!spec.auto_size) return bake(spec, stage(spec.name, ""));
+    AutoSizeObserver search;
+    search.stage = [&](const std::string& s) { return stage(spec.name + " (size = auto, " + s + ")", "measuring"); };
+    search.log = [&](const std::string& line) { note("table '" + spec.name + "': size = auto: " + line); };
+    return bake_auto_size(spec, {}, search);  // what bake() does for it, observed
+  } catch (const Interrupted&) {
+    note("stopped while baking table '" + spec.name + "'; nothing of this bake was written, the output directory is as it was");
+    throw;
+  }
+}
+
+/// Bakes each table and writes it into the output directory (to temporaries: the current
+/// OutputBatch renames them) or, for a check, compares it with its golden files.
+void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r) {
+  for (const TableSpec* spec : specs) {
+    Table table = bake_observed(*spec, o.observer);
+    for (const std::string& w : table.warnings) {
+      if (o.observer.warning) o.observer.warning(table.name, w);
+    }
+    std::vector<std::string> files;
+    if (r.check) check_table(table, *spec, o.check, o.tolerance, o.preview, *r.check);
+    else files = write_table_into(table, *spec, r.output_dir, o.preview);
+    TableReport summary = report_of(table);
+    r.tables.push_back({std::move(table), std::move(summary), std::move(files)});
+  }
+}
+
+/// A check: the tables compared, then the comparison as JSON in the report file, if one is asked for.
+BakeReport check_recipe(const Specs& specs, const PipelineOptions& o, BakeReport r) {
+  prepare_check(r, specs, o);
+  r.check.emplace();
+  bake_tables(specs, o, r);
+  require_comparison(*r.check, o.check);
+  if (!r.report.empty()) {
+    OutputBatch batch;
+    write_text_file(r.report, diff_json(*r.check).dump(2) + "\n");
+    throw_if_stopped();
+    batch.commit();
+  }
+  r.exit_status = r.check->equal() ? 0 : 1;
+  return r;
+}
+
+std::vector<ManifestTable> manifest_tables(const Specs& specs, const BakeReport& r) {
+  std::vector<ManifestTable> tables;
+  for (size_t i = 0; i < specs.size(); ++i) tables.push_back({&r.tables[i].table, specs[i], r.tables[i].files});
+  return tables;
+}
+
+/// A bake that writes: the tables, the manifest and the report, renamed into place together.
+BakeReport write_recipe(const Recipe& recipe, const Specs& specs, const PipelineOptions& o, BakeReport r) {
+  r.output_dir = o.output_dir.value_or(recipe.output_dir);
+  r.manifest = (std::filesystem::path(r.output_dir) / "manifest.json").string();
+  const std::unique_ptr<DirectoryLock> lock = prepare_output(r, specs, o.preview);
+  OutputBatch batch;  // every file appears at the end, together, or none does
+  bake_tables(specs, o, r);
+  lock->check_in_place();  // the manifest reads the temporaries back: they must still be there
+  const RecipeSource source{recipe.path, o.preset, o.installed_recipe};
+  write_text_file(r.manifest, manifest_json(source, r.output_dir, manifest_tables(specs, r)));
+  if (!r.report.empty()) write_text_file(r.report, report_json(r.summaries()));
+  throw_if_stopped();
+  if (o.observer.before_commit) o.observer.before_commit(r);  // before the commit: a failure here changes nothing
+  lock->check_in_place();
+  batch.commit();
+  throw_if_stopped();  // a signal during the commit: the renames ran on, every file is new; still Interrupted
+  return r;
+}
+
+}  // namespace
+
+std::vector<TableReport> BakeReport::summaries() const {
+  std::vector<TableReport> s;
+  for (const BakedTable& t : tables) s.push_back(t.summary);
+  return s;
+}
+
+BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& o) {
+  const Specs specs = select_tables(recipe, o.only);
+  if (o.output_dir && o.output_dir->empty()) throw UserError("-o: the output directory must not be empty");
+  if (o.report && o.report->empty()) throw UserError("--report: the file name must not be empty");
+  const auto threads = thread_limit(o.threads);
+  if (!o.check.empty() && !std::filesystem::is_directory(o.check)) {
+    throw UserError("--check " + o.check + ": not a directory of golden tables");
+  }
+  BakeReport r;
+  r.report = o.report.value_or("");
+  return o.check.empty() ? write_recipe(recipe, specs, o, std::move(r)) : check_recipe(specs, o, std::move(r));
+}
+
+std::unique_ptr<tbb::global_control> thread_limit(int threads) {
+  if (threads < 0) throw UserError("-j " + std::to_string(threads) + ": the thread count must be 0 (all cores) or more");
+  if (threads == 0) return nullptr;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+}
+
+}  // namespace brdfbake

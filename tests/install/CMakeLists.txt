@@ -8,3 +8,9 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
 add_test(NAME install.cli
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(install.cli PROPERTIES TIMEOUT 600)
+# The README's library example (examples/library): the same text, built against the installed
+# package, run, its DFG values checked against tests/data/oracles.csv.
+add_test(NAME install.library
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/library_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/library)
+set_tests_properties(install.library PROPERTIES TIMEOUT 600)

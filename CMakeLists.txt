@@ -55,7 +55,6 @@ add_library(brdfbake_core
   src/recipe/keys.cpp
   src/recipe/recipe.cpp
   src/recipe/presets.cpp
-  src/chart/tradeoff.cpp
   src/io/atomic_file.cpp
   src/io/output_dir.cpp
   src/io/description.cpp
@@ -73,6 +72,7 @@ add_library(brdfbake_core
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp
+  src/pipeline/bake_recipe.cpp
 )
 add_library(brdfbake::brdfbake ALIAS brdfbake_core)
 target_include_directories(brdfbake_core PUBLIC
@@ -86,9 +86,14 @@ configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
 
+# The speed/accuracy chart (`brdfbake chart`): a tool of its own, not part of the installed library.
+add_library(brdfbake_chart STATIC tools/chart/tradeoff.cpp)
+target_include_directories(brdfbake_chart PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(brdfbake_chart PUBLIC brdfbake_core)
+
 add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_command.cpp src/cli/chart_command.cpp
   src/cli/file_commands.cpp src/cli/progress.cpp)
-target_link_libraries(brdfbake PRIVATE brdfbake_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(brdfbake PRIVATE brdfbake_core brdfbake_chart CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -4,21 +4,20 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <tbb/global_control.h>
 
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/io/diff.h"
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake::cli {
 
 /// Bad input: the message is printed as one line and the exit code is 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : UserError {
+  using UserError::UserError;
 };
 
 struct BakeOptions {
@@ -62,7 +61,7 @@ struct DiffCommand {
   std::string heatmap;
 };
 
-int run_bake(BakeOptions o, CLI::App* command);
+int run_bake(const BakeOptions& o, CLI::App* command);
 int run_diff(const DiffCommand& o);
 int run_chart(const ChartCommand& o);
 int run_inspect(const InspectOptions& o);
@@ -74,8 +73,5 @@ void add_tolerance_options(CLI::App* cmd, DiffTolerance& t);
 void add_colour_options(CLI::App* cmd, PreviewOptions& p);
 /// Prints the report; the exit code: 0 equal within tolerance, 1 different.
 int report_diff(const PathDiff& d, bool json);
-
-/// Limits oneTBB to `threads` workers for the lifetime of the returned object (0: all cores).
-std::unique_ptr<tbb::global_control> thread_limit(int threads);
 
 }  // namespace brdfbake::cli

@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: MIT
 // Recipes: TOML files (toml++) that list the tables to bake. Parsing validates everything and
-// yields explicit TableSpecs; any problem is one RecipeError naming the file, line and key.
+// yields explicit jobs (tables/job.h); any problem is one RecipeError naming the file, line and key.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "brdfbake/errors.h"
 #include "brdfbake/tables/job.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 
 /// A malformed recipe: the message is one line, "FILE:LINE: what is wrong".
-struct RecipeError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RecipeError : UserError {
+  using UserError::UserError;
 };
 
 struct Recipe {

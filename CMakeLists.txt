@@ -31,7 +31,9 @@ add_library(brdfbake_core
   src/integrate/half_vector_quadrature.cpp
   src/integrate/smith_lambda.cpp
   src/integrate/parallel.cpp
-  src/integrate/cancel.cpp
+  src/util/text.cpp
+  src/platform/cancel.cpp
+  src/platform/install_location.cpp
   src/integrate/point_sets.cpp
   src/integrate/monte_carlo.cpp
   src/tables/axis.cpp
@@ -55,8 +57,8 @@ add_library(brdfbake_core
   src/recipe/keys.cpp
   src/recipe/recipe.cpp
   src/recipe/presets.cpp
-  src/io/atomic_file.cpp
-  src/io/output_dir.cpp
+  src/platform/atomic_file.cpp
+  src/platform/output_dir.cpp
   src/io/description.cpp
   src/io/exr.cpp
   src/io/ktx2.cpp
@@ -64,7 +66,7 @@ add_library(brdfbake_core
   src/io/preview.cpp
   src/io/data_png.cpp
   src/io/reader.cpp
-  src/io/input_file.cpp
+  src/platform/input_file.cpp
   src/io/sha256.cpp
   src/io/manifest.cpp
   src/io/inspect.cpp

@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "brdfbake/integrate/vector_clones.h"
-#include "brdfbake/integrate/half_vector_quadrature.h"
+#include "integrate/vector_clones.h"
+#include "integrate/half_vector_quadrature.h"
 #include "kinds/reflection.h"
 
 namespace {

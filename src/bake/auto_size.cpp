@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/auto_size.h"
+#include "tables/auto_size.h"
 
 #include <algorithm>
 #include <chrono>

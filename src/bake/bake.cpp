@@ -6,7 +6,7 @@
 #include <string>
 
 #include "bake/combine.h"
-#include "brdfbake/tables/auto_size.h"
+#include "tables/auto_size.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {

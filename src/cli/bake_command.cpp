@@ -7,11 +7,12 @@
 #include <iostream>
 #include <optional>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/input_file.h"
-#include "brdfbake/io/manifest.h"
+#include "platform/atomic_file.h"
+#include "platform/input_file.h"
+#include "io/manifest.h"
 #include "brdfbake/pipeline.h"
 #include "brdfbake/recipe/presets.h"
+#include "platform/install_location.h"
 #include "brdfbake/recipe/recipe.h"
 #include "commands.h"
 #include "progress.h"

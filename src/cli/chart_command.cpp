@@ -14,10 +14,11 @@
 #include <thread>
 
 #include "chart/tradeoff.h"
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/io/atomic_file.h"
+#include "platform/cancel.h"
+#include "platform/atomic_file.h"
 #include "brdfbake/pipeline.h"
 #include "brdfbake/recipe/presets.h"
+#include "platform/install_location.h"
 #include "commands.h"
 
 extern char** environ;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "brdfbake/io/inspect.h"
+#include "io/inspect.h"
 #include "brdfbake/io/reader.h"
 #include "commands.h"
 

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "brdfbake/errors.h"
-#include "brdfbake/integrate/cancel.h"
+#include "platform/cancel.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/table.h"
 #include "brdfbake/version.h"

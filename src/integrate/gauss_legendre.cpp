@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/gauss_legendre.h"
+#include "integrate/gauss_legendre.h"
 
 #include <algorithm>
 #include <cmath>

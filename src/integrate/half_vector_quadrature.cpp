@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/half_vector_quadrature.h"
+#include "integrate/half_vector_quadrature.h"
 
-#include "brdfbake/integrate/vector_clones.h"
+#include "integrate/vector_clones.h"
 
 #include <algorithm>
 #include <array>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/monte_carlo.h"
+#include "integrate/monte_carlo.h"
 
 namespace brdfbake {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/integrate/parallel.h"
 
-#include "brdfbake/integrate/cancel.h"
+#include "platform/cancel.h"
 
 #include <tbb/parallel_for.h>
 

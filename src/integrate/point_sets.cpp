@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/point_sets.h"
+#include "integrate/point_sets.h"
 
 #include <stdexcept>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/smith_lambda.h"
+#include "integrate/smith_lambda.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "brdfbake/integrate/gauss_legendre.h"
-#include "brdfbake/physics/charlie.h"
+#include "integrate/gauss_legendre.h"
+#include "physics/charlie.h"
 #include "brdfbake/physics/constants.h"
 
 namespace brdfbake {

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/c_header.h"
+#include "io/c_header.h"
 
 #include <Imath/half.h>
 
 #include <cctype>
 #include <cstdio>
 
-#include "brdfbake/io/description.h"
+#include "io/description.h"
 #include "brdfbake/version.h"
 
 namespace brdfbake {

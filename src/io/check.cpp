@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/check.h"
+#include "io/check.h"
 
 #include <Imath/half.h>
 #include <png.h>
@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/c_header.h"
-#include "brdfbake/io/data_png.h"
-#include "brdfbake/io/description.h"
-#include "brdfbake/io/input_file.h"
+#include "platform/atomic_file.h"
+#include "io/c_header.h"
+#include "io/data_png.h"
+#include "io/description.h"
+#include "platform/input_file.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/data_png.h"
+#include "io/data_png.h"
 
 #include <png.h>
 
@@ -8,8 +8,8 @@
 #include <csetjmp>
 #include <vector>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/description.h"
+#include "platform/atomic_file.h"
+#include "io/description.h"
 
 namespace brdfbake {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/description.h"
+#include "io/description.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/exr.h"
+#include "io/exr.h"
 
 #include <Imath/half.h>
 #include <OpenEXR/IexBaseExc.h>
@@ -22,8 +22,8 @@
 #include <map>
 #include <vector>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/description.h"
+#include "platform/atomic_file.h"
+#include "io/description.h"
 #include "brdfbake/io/reader.h"
 
 namespace brdfbake {

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/inspect.h"
+#include "io/inspect.h"
 
 #include <algorithm>
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "brdfbake/io/description.h"
+#include "io/description.h"
 #include "brdfbake/tables/job.h"
 
 namespace brdfbake {

@@ -2,7 +2,7 @@
 // KTX 2.0 for float lookup tables. Section numbers are those of the KTX 2.0 specification
 // (ktxspec.adoc) and, for the descriptor, of the Khronos Data Format Specification ("KDF") 1.3+;
 // the facts used are collected in shared/docs/ktx2.md.
-#include "brdfbake/io/ktx2.h"
+#include "io/ktx2.h"
 
 #include <Imath/half.h>
 
@@ -14,8 +14,8 @@
 #include <fstream>
 #include <numeric>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/description.h"
+#include "platform/atomic_file.h"
+#include "io/description.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/version.h"
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/manifest.h"
+#include "io/manifest.h"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "brdfbake/io/description.h"
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/sha256.h"
+#include "io/description.h"
+#include "platform/atomic_file.h"
+#include "io/sha256.h"
 #include "brdfbake/version.h"
 
 namespace brdfbake {

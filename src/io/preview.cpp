@@ -39,9 +39,9 @@
 #include <utility>
 #include <vector>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/input_file.h"
-#include "brdfbake/recipe/presets.h"
+#include "platform/atomic_file.h"
+#include "platform/input_file.h"
+#include "platform/install_location.h"
 #include "brdfbake/version.h"
 
 namespace OCIO = OCIO_NAMESPACE;

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <map>
 
-#include "brdfbake/io/exr.h"
-#include "brdfbake/io/input_file.h"
-#include "brdfbake/io/ktx2.h"
+#include "io/exr.h"
+#include "platform/input_file.h"
+#include "io/ktx2.h"
 #include "brdfbake/tables/job.h"
 
 namespace brdfbake {

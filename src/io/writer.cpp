@@ -3,12 +3,12 @@
 
 #include <filesystem>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/c_header.h"
-#include "brdfbake/io/data_png.h"
-#include "brdfbake/io/exr.h"
-#include "brdfbake/io/ktx2.h"
+#include "platform/cancel.h"
+#include "platform/atomic_file.h"
+#include "io/c_header.h"
+#include "io/data_png.h"
+#include "io/exr.h"
+#include "io/ktx2.h"
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake {

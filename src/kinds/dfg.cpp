@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Kind dfg: the split-sum scale A and bias B (Karis 2013, "Real Shading in Unreal Engine 4"), or
 // Filament's multiscatter layout (B, E) (Lagarde & de Rousiers 2014; Filament's cmgen).
-#include "brdfbake/tables/keys.h"
+#include "tables/keys.h"
 #include "kinds/reflection_mc.h"
 
 namespace brdfbake {

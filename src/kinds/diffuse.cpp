@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/integrate/gauss_legendre.h"
+#include "platform/cancel.h"
+#include "integrate/gauss_legendre.h"
 #include "brdfbake/physics/constants.h"
-#include "brdfbake/physics/disney.h"
+#include "physics/disney.h"
 #include "brdfbake/tables/kind.h"
 #include "kinds/expected_error.h"
 

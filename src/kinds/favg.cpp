@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "brdfbake/integrate/gauss_legendre.h"
-#include "brdfbake/physics/fresnel.h"
+#include "integrate/gauss_legendre.h"
+#include "physics/fresnel.h"
 #include "brdfbake/tables/kind.h"
 #include "kinds/expected_error.h"
 #include "kinds/ior_keys.h"

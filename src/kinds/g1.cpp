@@ -8,9 +8,9 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/integrate/smith_lambda.h"
-#include "brdfbake/physics/charlie.h"
+#include "platform/cancel.h"
+#include "integrate/smith_lambda.h"
+#include "physics/charlie.h"
 #include "brdfbake/physics/microfacet.h"
 #include "kinds/reflection_mc.h"
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/integrate/gauss_legendre.h"
-#include "brdfbake/physics/dielectric.h"
-#include "brdfbake/physics/fresnel.h"
-#include "brdfbake/tables/keys.h"
+#include "platform/cancel.h"
+#include "integrate/gauss_legendre.h"
+#include "physics/dielectric.h"
+#include "physics/fresnel.h"
+#include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
 #include "kinds/expected_error.h"
 #include "kinds/ior_keys.h"

@@ -3,7 +3,7 @@
 // transmission albedo over (mu, roughness, IOR), entering or leaving, and their averages over mu.
 #pragma once
 
-#include "brdfbake/integrate/estimate.h"
+#include "integrate/estimate.h"
 #include "brdfbake/integrate/level.h"
 #include "brdfbake/physics/microfacet.h"
 #include "brdfbake/tables/job.h"

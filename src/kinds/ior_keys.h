@@ -3,7 +3,7 @@
 #pragma once
 
 #include "brdfbake/tables/job.h"
-#include "brdfbake/tables/keys.h"
+#include "tables/keys.h"
 
 namespace brdfbake {
 

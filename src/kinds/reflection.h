@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/integrate/half_vector_quadrature.h"
-#include "brdfbake/integrate/vector_clones.h"
+#include "integrate/half_vector_quadrature.h"
+#include "integrate/vector_clones.h"
 #include "brdfbake/integrate/parallel.h"
 #include "brdfbake/physics/beckmann.h"
 #include "brdfbake/physics/constants.h"
-#include "brdfbake/physics/fresnel.h"
+#include "physics/fresnel.h"
 #include "brdfbake/physics/ggx.h"
 #include "brdfbake/physics/microfacet.h"
 #include "brdfbake/tables/job.h"

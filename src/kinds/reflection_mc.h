@@ -8,8 +8,8 @@
 #include <array>
 #include <string>
 
-#include "brdfbake/integrate/monte_carlo.h"
-#include "brdfbake/integrate/sampling.h"
+#include "integrate/monte_carlo.h"
+#include "integrate/sampling.h"
 #include "kinds/reflection.h"
 
 namespace brdfbake::reflection {

@@ -34,11 +34,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/integrate/gauss_legendre.h"
-#include "brdfbake/integrate/smith_lambda.h"
-#include "brdfbake/physics/charlie.h"
-#include "brdfbake/tables/keys.h"
+#include "platform/cancel.h"
+#include "integrate/gauss_legendre.h"
+#include "integrate/smith_lambda.h"
+#include "physics/charlie.h"
+#include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
 #include "kinds/expected_error.h"
 

@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <set>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/check.h"
-#include "brdfbake/io/manifest.h"
-#include "brdfbake/io/output_dir.h"
+#include "platform/cancel.h"
+#include "platform/atomic_file.h"
+#include "io/check.h"
+#include "io/manifest.h"
+#include "platform/output_dir.h"
 #include "brdfbake/io/writer.h"
-#include "brdfbake/tables/auto_size.h"
+#include "tables/auto_size.h"
 #include "brdfbake/tables/bake.h"
 
 namespace brdfbake {

@@ -11,7 +11,7 @@
 #include <string>
 #include <toml++/toml.h>
 
-#include "brdfbake/tables/keys.h"
+#include "tables/keys.h"
 
 namespace brdfbake {
 

@@ -7,19 +7,11 @@
 #include <system_error>
 
 #include "brdfbake/recipe/recipe.h"
+#include "platform/install_location.h"
 
 namespace brdfbake {
 
 namespace fs = std::filesystem;
-
-std::string installed_data_directory(const std::string& executable) {
-  if (executable.empty()) return "";
-  const fs::path bin = fs::path(executable).parent_path();
-  if (bin.filename() != "bin") return "";
-  const fs::path data = bin.parent_path() / "share" / "brdfbake";
-  std::error_code ec;
-  return fs::is_directory(data, ec) ? data.string() : "";
-}
 
 std::vector<std::string> preset_directories(const std::string& executable) {
   std::vector<std::string> dirs;
@@ -68,12 +60,6 @@ std::string preset_path(const std::string& name, const std::vector<std::string>&
   for (const std::string& d : dirs) where += (where.empty() ? "" : ", ") + d;
   throw RecipeError("--preset " + name + ": no such preset; " +
                     (names.empty() ? "no presets found in " + where : "the presets are " + list));
-}
-
-std::string executable_path() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? "" : p.string();
 }
 
 }  // namespace brdfbake

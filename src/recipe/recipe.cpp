@@ -10,8 +10,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "brdfbake/io/input_file.h"
-#include "brdfbake/io/ktx2.h"
+#include "platform/input_file.h"
+#include "io/ktx2.h"
 #include "brdfbake/tables/kind.h"
 #include "recipe/keys.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/tables/keys.h"
+#include "tables/keys.h"
 
 namespace brdfbake {
 

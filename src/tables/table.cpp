@@ -36,12 +36,6 @@ std::string Table::attribute(const std::string& key) const {
   return "";
 }
 
-std::string format_number(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
 Table make_table(std::string name, std::string kind, std::vector<Axis> axes,
                  std::vector<Channel> channels) {
   Table t;
@@ -54,20 +48,5 @@ Table make_table(std::string name, std::string kind, std::vector<Axis> axes,
   t.error.assign(n, 0.0);
   return t;
 }
-
-std::string one_line(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (c >= 0x20 && c != 0x7f) out += static_cast<char>(c);
-    else if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else {
-      static const char hex[] = "0123456789abcdef";
-      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-    }
-  }
-  return out;
-}
-
 
 }  // namespace brdfbake

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "brdfbake/io/exr.h"
+#include "io/exr.h"
 #include "brdfbake/io/reader.h"
 #include "cli_support.h"
 

@@ -15,9 +15,9 @@
 #include <algorithm>
 #include <functional>
 
-#include "brdfbake/io/check.h"
-#include "brdfbake/io/data_png.h"
-#include "brdfbake/io/exr.h"
+#include "io/check.h"
+#include "io/data_png.h"
+#include "io/exr.h"
 #include "brdfbake/io/reader.h"
 #include "cli_support.h"
 

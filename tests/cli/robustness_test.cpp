@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "brdfbake/io/exr.h"
+#include "io/exr.h"
 #include "brdfbake/io/reader.h"
 #include "cli_support.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "brdfbake/io/ktx2.h"
+#include "io/ktx2.h"
 #include "brdfbake/io/reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

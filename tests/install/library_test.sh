@@ -24,6 +24,13 @@ PY
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
 [ ! -e "$prefix/include/brdfbake/chart" ] || fail "the chart's header is installed"
+# Only the public headers are installed, and they include only each other (the private ones,
+# the kernels and writers, live under src/): a quoted include of anything else would not compile.
+private=$(grep -rhoE '#include "[^"]+"' "$prefix/include/brdfbake" | grep -v '"brdfbake/' || true)
+[ -z "$private" ] || fail "an installed header includes a private one: $private"
+for h in integrate/half_vector_quadrature.h io/ktx2.h tables/keys.h; do
+  [ ! -e "$prefix/include/brdfbake/$h" ] || fail "the private header $h is installed"
+done
 cmake -S "$source/examples/library" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" 2>&1 ||
   fail "configuring the example failed (see $work/configure.log)"
 cmake --build "$work/build" >"$work/build.log" 2>&1 || fail "building the example failed (see $work/build.log)"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Point sets: the net property of Hammersley and Sobol' (with and without randomisation),
 // determinism, and independence of replicas.
-#include "brdfbake/integrate/point_sets.h"
+#include "integrate/point_sets.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The numeric Lambda (projected-area constraint) against the closed forms, and the constraint
 // itself checked by an independent two-dimensional rule.
-#include "brdfbake/integrate/smith_lambda.h"
+#include "integrate/smith_lambda.h"
 
 #include <gtest/gtest.h>
 

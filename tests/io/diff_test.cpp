@@ -16,11 +16,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "brdfbake/io/c_header.h"
-#include "brdfbake/io/check.h"
-#include "brdfbake/io/data_png.h"
-#include "brdfbake/io/exr.h"
-#include "brdfbake/io/ktx2.h"
+#include "io/c_header.h"
+#include "io/check.h"
+#include "io/data_png.h"
+#include "io/exr.h"
+#include "io/ktx2.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/kind.h"

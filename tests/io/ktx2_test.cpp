@@ -10,9 +10,9 @@
 #include <functional>
 #include <numeric>
 
-#include "brdfbake/io/atomic_file.h"
-#include "brdfbake/io/description.h"
-#include "brdfbake/io/ktx2.h"
+#include "platform/atomic_file.h"
+#include "io/description.h"
+#include "io/ktx2.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/version.h"
 #include "sample_tables.h"

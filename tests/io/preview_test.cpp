@@ -20,7 +20,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "brdfbake/io/atomic_file.h"
+#include "platform/atomic_file.h"
 #include "brdfbake/io/preview.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/kind.h"

@@ -9,8 +9,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "brdfbake/io/description.h"
-#include "brdfbake/io/ktx2.h"
+#include "io/description.h"
+#include "io/ktx2.h"
 #include "brdfbake/version.h"
 #include "sample_tables.h"
 

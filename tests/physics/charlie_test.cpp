@@ -2,13 +2,13 @@
 // The Charlie NDF, glTF's fitted Lambda and the exact Smith Lambda of the Charlie NDF, against the
 // oracles and against integrals computed here with tanh-sinh (tests/support/tanh_sinh.h), which
 // shares no code with the library's Gauss-Legendre panels.
-#include "brdfbake/physics/charlie.h"
+#include "physics/charlie.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "brdfbake/integrate/smith_lambda.h"
+#include "integrate/smith_lambda.h"
 #include "../support/oracles.h"
 #include "../support/tanh_sinh.h"
 

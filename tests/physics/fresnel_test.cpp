@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/physics/fresnel.h"
+#include "physics/fresnel.h"
 
 #include <gtest/gtest.h>
 

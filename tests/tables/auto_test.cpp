@@ -6,7 +6,7 @@
 
 #include "bake_support.h"
 #include "brdfbake/recipe/recipe.h"
-#include "brdfbake/tables/auto_size.h"
+#include "tables/auto_size.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "../support/tanh_sinh.h"
-#include "brdfbake/io/exr.h"
+#include "io/exr.h"
 #include "brdfbake/physics/ggx.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/kind.h"

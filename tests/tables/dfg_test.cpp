@@ -7,7 +7,7 @@
 
 #include "../support/oracles.h"
 #include "bake_support.h"
-#include "brdfbake/physics/fresnel.h"
+#include "physics/fresnel.h"
 
 namespace brdfbake {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "bake_support.h"
 #include "brdfbake/physics/constants.h"
-#include "brdfbake/physics/disney.h"
+#include "physics/disney.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {

@@ -8,7 +8,7 @@
 
 #include "../support/oracles.h"
 #include "bake_support.h"
-#include "brdfbake/physics/fresnel.h"
+#include "physics/fresnel.h"
 
 namespace brdfbake {
 namespace {

@@ -11,10 +11,10 @@
 
 #include "../support/oracles.h"
 #include "bake_support.h"
-#include "brdfbake/integrate/sampling.h"
-#include "brdfbake/physics/dielectric.h"
-#include "brdfbake/io/description.h"
-#include "brdfbake/physics/fresnel.h"
+#include "integrate/sampling.h"
+#include "physics/dielectric.h"
+#include "io/description.h"
+#include "physics/fresnel.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/kind.h"
 

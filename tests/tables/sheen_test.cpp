@@ -2,7 +2,7 @@
 // Kind sheen (E_sheen of the Charlie NDF) and kind g1 with the Charlie NDF: oracles, a second
 // integration written here from the vectors (tanh-sinh over (mu_l, phi_l)), Filament's own
 // estimator, closed forms at n.v = 0, bounds and the honesty of the error estimate.
-#include "brdfbake/integrate/smith_lambda.h"
+#include "integrate/smith_lambda.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include "../support/oracles.h"
 #include "../support/tanh_sinh.h"
 #include "bake_support.h"
-#include "brdfbake/integrate/smith_lambda.h"
-#include "brdfbake/physics/charlie.h"
+#include "integrate/smith_lambda.h"
+#include "physics/charlie.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {

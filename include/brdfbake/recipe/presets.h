@@ -7,10 +7,6 @@
 
 namespace brdfbake {
 
-/// PREFIX/share/brdfbake for an installed binary `executable` (PREFIX/bin/brdfbake) whose data
-/// directory exists, else "" (a build-tree binary).
-std::string installed_data_directory(const std::string& executable);
-
 /// Where presets are looked for, in order: $BRDFBAKE_PRESETS if set; an installed binary's
 /// PREFIX/share/brdfbake/presets; the source tree's configs/presets (a build-tree binary).
 /// `executable` is the running binary's path.
@@ -21,8 +17,5 @@ std::vector<std::string> preset_names(const std::vector<std::string>& dirs);
 
 /// The recipe file of preset `name`; a RecipeError listing the presets if there is none.
 std::string preset_path(const std::string& name, const std::vector<std::string>& dirs);
-
-/// The path of the running executable (/proc/self/exe), or "" if unknown.
-std::string executable_path();
 
 }  // namespace brdfbake

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brdfbake/tables/axis.h"
+#include "brdfbake/util/text.h"
 
 namespace brdfbake {
 
@@ -65,13 +66,6 @@ struct Table {
   /// Texel number `texel` (values[texel * channels]) as its coordinates "x[, y[, z]]".
   std::string texel_label(size_t texel) const;
 };
-
-/// `s` on one line, for error messages that quote what a user or a file wrote: control
-/// characters (a quoted TOML key may hold a newline; so may an EXR channel name) as \n, \t, \xHH.
-std::string one_line(const std::string& s);
-
-/// "%.*g" of a double, for attributes and messages.
-std::string format_number(double v, int digits = 6);
 
 /// A table of the given shape filled with zeros.
 Table make_table(std::string name, std::string kind, std::vector<Axis> axes,

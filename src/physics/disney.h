@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-#include "brdfbake/physics/fresnel.h"
+#include "physics/fresnel.h"
 
 namespace brdfbake::disney {
 

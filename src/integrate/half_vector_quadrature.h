@@ -58,9 +58,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "brdfbake/integrate/estimate.h"
+#include "integrate/estimate.h"
 #include "brdfbake/integrate/level.h"
-#include "brdfbake/integrate/gauss_legendre.h"
+#include "integrate/gauss_legendre.h"
 #include "brdfbake/physics/constants.h"
 
 namespace brdfbake {

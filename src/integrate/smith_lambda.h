@@ -26,8 +26,8 @@
 #include <functional>
 #include <vector>
 
-#include "brdfbake/integrate/gauss_legendre.h"
-#include "brdfbake/integrate/estimate.h"
+#include "integrate/gauss_legendre.h"
+#include "integrate/estimate.h"
 #include "brdfbake/integrate/level.h"
 
 namespace brdfbake {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/output_dir.h"
+#include "platform/output_dir.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <map>
 
-#include "brdfbake/io/atomic_file.h"
+#include "platform/atomic_file.h"
 
 namespace fs = std::filesystem;
 

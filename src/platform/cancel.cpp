@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/integrate/cancel.h"
+#include "platform/cancel.h"
 
 #include <atomic>
 

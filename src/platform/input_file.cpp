@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "brdfbake/io/input_file.h"
+#include "platform/input_file.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -10,8 +10,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/tables/table.h"
+#include "platform/cancel.h"
+#include "brdfbake/util/text.h"
 
 namespace brdfbake {
 

@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <limits>
 
-#include "brdfbake/integrate/cancel.h"
-#include "brdfbake/integrate/estimate.h"
+#include "platform/cancel.h"
+#include "integrate/estimate.h"
 #include "brdfbake/integrate/mc_settings.h"
-#include "brdfbake/integrate/point_sets.h"
-#include "brdfbake/integrate/sampling.h"
+#include "integrate/point_sets.h"
+#include "integrate/sampling.h"
 
 namespace brdfbake {
 

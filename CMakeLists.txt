@@ -55,6 +55,7 @@ add_library(brdfbake_core
   src/bake/combine.cpp
   src/bake/auto_size.cpp
   src/recipe/keys.cpp
+  src/recipe/table_keys.cpp
   src/recipe/recipe.cpp
   src/recipe/presets.cpp
   src/platform/atomic_file.cpp

@@ -61,3 +61,6 @@ target_include_directories(c_header_test PRIVATE ${header_dir})
 target_compile_definitions(c_header_test PRIVATE BRDFBAKE_GENERATED="${header_dir}")
 target_link_libraries(c_header_test PRIVATE PkgConfig::OPENEXR)
 add_subdirectory(install)
+
+# The layers: no include points up (tests/layers/check_layers.py prints the edges).
+add_test(NAME layers.include_graph COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})

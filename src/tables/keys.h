@@ -40,8 +40,9 @@ class KeySource {
   E choice(std::string_view key, const EnumNames<E, N>& names, E fallback) {
     const std::optional<std::string> v = text(key);
     if (!v) return fallback;
-    if (const std::optional<E> e = names.parse(*v)) return *e;
-    fail(key, key_in(key) + " is '" + *v + "', expected " + one_of(names.names()));
+    const std::optional<E> e = names.parse(*v);
+    if (!e) fail(key, key_in(key) + " is '" + *v + "', expected " + one_of(names.names()));
+    return *e;
   }
 
   /// "a, b or c".

@@ -82,6 +82,9 @@ target_include_directories(brdfbake_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>  # the private headers: kinds/, ..., for the tests
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# The public headers use C++20 (defaulted operator==, std::span): consumers get the standard from
+# the target, not from a CMAKE_CXX_STANDARD of their own (examples/ set none, and build).
+target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb
   PRIVATE PkgConfig::OPENEXR PkgConfig::OCIO PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -4,8 +4,6 @@
 #   cmake --build build-consumer && ctest --test-dir build-consumer
 cmake_minimum_required(VERSION 3.25)
 project(brdfbake_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(brdfbake 0.1 REQUIRED)
 enable_testing()

@@ -4,8 +4,6 @@
 #   cmake --build build-library && build-library/bake_example examples/library/tables.toml tables
 cmake_minimum_required(VERSION 3.25)
 project(brdfbake_library_example LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(brdfbake 0.1 REQUIRED)
 add_executable(bake_example main.cpp)

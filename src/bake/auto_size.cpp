@@ -24,8 +24,6 @@ Tap tap(const Axis& a, double x) {
   return {std::clamp(i, 0, a.size - 1), std::clamp(i + 1, 0, a.size - 1), u - fl};
 }
 
-constexpr int max_size = max_table_size;
-
 }  // namespace
 
 double lookup(const Table& t, int c, double x, double y, Precision storage) {
@@ -77,12 +75,12 @@ std::string size_text(const std::vector<int>& size) {
   return s;
 }
 
-/// The smallest power-of-two size (up to max_size) at which an error of `error` at `n` falls to
+/// The smallest power-of-two size (up to max_table_size) at which an error of `error` at `n` falls to
 /// `tolerance`, where the error falls like 1/N^2 (bilinear interpolation of a smooth function).
 int predicted_size(int n, double error, double tolerance) {
   const double needed = n * std::sqrt(error / tolerance);
   int m = n;
-  while (m < max_size && m < needed) m *= 2;
+  while (m < max_table_size && m < needed) m *= 2;
   return m;
 }
 
@@ -127,7 +125,7 @@ Table bake_auto_size(const Job& spec, const ProgressFn& progress, const AutoSize
     // table and the error need not fall), the error fell by less than a quarter over two doublings.
     const bool stalled = n >= 64 && err.inside > 0.75 * history[history.size() - 2];
     history.push_back(err.inside);
-    const bool last = err.inside <= spec.lookup_tolerance || n == max_size || stalled;
+    const bool last = err.inside <= spec.lookup_tolerance || n == max_table_size || stalled;
     if (observer.log) observer.log(auto_size_note(trial.size, chosen, err.inside, spec.lookup_tolerance, last));
     if (last) {
       const std::string size = size_text(trial.size);
@@ -143,7 +141,7 @@ Table bake_auto_size(const Job& spec, const ProgressFn& progress, const AutoSize
       t.storage = chosen;
       t.integration_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (err.inside > spec.lookup_tolerance) {
-        t.warnings.push_back(std::string(stalled ? "the lookup error stopped falling at " + size : "no size up to " + std::to_string(max_size)) +
+        t.warnings.push_back(std::string(stalled ? "the lookup error stopped falling at " + size : "no size up to " + std::to_string(max_table_size)) +
                              ": lookup_tolerance " + format_number(spec.lookup_tolerance, 3) + " is not met (lookup error " +
                              format_number(err.inside, 3) + ")");
       }

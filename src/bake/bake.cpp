@@ -31,7 +31,7 @@ void check_engine_axes(const Job& spec, const Table& t) {
   const bool shift_ok = !spec.compat_shipped || t.axes[1].shift == 1;
   if (clamp_ok && shift_ok) return;
   throw InternalError("kind " + std::string(spec.kind->name) + " does not honour " + (clamp_ok ? "compat_shipped" : "min_mu") +
-                      " yet: its file must build the axes with spec_mu_axis(spec) and spec_roughness_axis(spec)");
+                      " yet: its file must build the axes with job_mu_axis(job) and job_roughness_axis(job, size)");
 }
 
 /// Swaps the x and y axes (mu and roughness): Blender Cycles indexes its tables [mu][sqrt(alpha)],
@@ -135,7 +135,5 @@ Table bake(const CombinedJob& job, const ProgressFn& progress) {
 Table bake(const TableJob& job, const ProgressFn& progress) {
   return std::visit([&](const auto& j) { return bake(j, progress); }, job);
 }
-
-std::vector<std::string> kind_channels(const Job& job) { return job.kind->channels(job); }
 
 }  // namespace brdfbake

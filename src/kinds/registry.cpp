@@ -30,9 +30,11 @@ const KindInfo& kind_named(std::string_view name) {
   throw std::invalid_argument("no table kind '" + std::string(name) + "'");
 }
 
-std::vector<std::string> kind_names() {
+std::vector<std::string> kind_names(const std::function<bool(const KindInfo&)>& taking) {
   std::vector<std::string> names;
-  for (const KindInfo* k : kinds()) names.emplace_back(k->name);
+  for (const KindInfo* k : kinds()) {
+    if (!taking || taking(*k)) names.emplace_back(k->name);
+  }
   return names;
 }
 

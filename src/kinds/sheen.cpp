@@ -31,7 +31,6 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <stdexcept>
 #include <string>
 
 #include "platform/cancel.h"

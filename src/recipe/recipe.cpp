@@ -41,8 +41,6 @@ size_t distance(const std::string& a, const std::string& b) {
   return d[b.size()];
 }
 
-std::string one_of(const std::vector<std::string>& allowed) { return KeySource::one_of(allowed); }
-
 /// The index of the character that ends the string starting at text[at] (a quote): TOML's basic
 /// ("...", escapes) and literal ('...') strings, and their multi-line forms ("""...""", '''...''');
 /// text.size() if it never ends. An unterminated one-line string ends before its line's newline.
@@ -196,7 +194,7 @@ class Reader {
     const std::vector<std::string> names = source.job.kind->channels(source.job);
     if (std::find(names.begin(), names.end(), channel) == names.end()) {
       r.fail("channel", r.key_in("channel") + " is '" + channel + "', but kind " + std::string(source.job.kind->name) + " has channels " +
-                            one_of(names));
+                            KeySource::one_of(names));
     }
     if (as.empty() || as.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
       r.fail("name", r.key_in("name") + " must be a channel name of letters, digits and '_'");

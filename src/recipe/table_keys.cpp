@@ -18,8 +18,6 @@ constexpr double min_lookup_tolerance = 2e-5;  ///< size = "auto" (see where it 
 /// measured for the kind on its default tables.
 double reachable_tolerance(const KindInfo& kind) { return kind.expected_error[Level::finest]; }
 
-std::string one_of(const std::vector<std::string>& allowed) { return KeySource::one_of(allowed); }
-
 /// The keys every single-kind entry may have, read below; each kind's own keys are learnt from
 /// its option reader (keys_of).
 const KeySet& common_keys() {
@@ -51,11 +49,7 @@ KeySet keys_of(const KindInfo& kind) {
 
 /// The kinds that read `key`, "favg, glass, glass_eavg".
 std::string kinds_taking(const std::string& key) {
-  std::string list;
-  for (const KindInfo* k : kinds()) {
-    if (keys_of(*k).count(key)) list += (list.empty() ? "" : ", ") + std::string(k->name);
-  }
-  return list;
+  return KeySource::comma_list(kind_names([&](const KindInfo& k) { return keys_of(k).count(key) > 0; }));
 }
 
 
@@ -109,11 +103,7 @@ void read_method(KeyReader& r, Job& s) {
 
 /// The kinds with a Monte Carlo estimator, "dfg, energy, eavg and g1".
 std::string monte_carlo_kinds() {
-  std::vector<std::string> names;
-  for (const KindInfo* k : kinds()) {
-    if (k->monte_carlo) names.emplace_back(k->name);
-  }
-  return KeySource::all_of(names);
+  return KeySource::all_of(kind_names([](const KindInfo& k) { return k.monte_carlo; }));
 }
 
 void read_monte_carlo(KeyReader& r, Job& s) {
@@ -161,12 +151,11 @@ void read_distribution(KeyReader& r, Job& s) {
                                std::string(s.kind->name) + " uses the " + (allowed.front() == Distribution::charlie ? "Charlie" : std::string(name(allowed.front()))) +
                                " NDF (distribution = \"" + std::string(name(allowed.front())) + "\")");
   }
-  std::vector<std::string> takers;
-  for (const KindInfo* k : kinds()) {
-    if (std::count(k->distributions.begin(), k->distributions.end(), s.distribution)) takers.emplace_back(k->name);
-  }
+  const std::vector<std::string> takers = kind_names([&](const KindInfo& k) {
+    return std::count(k.distributions.begin(), k.distributions.end(), s.distribution) > 0;
+  });
   r.fail("distribution", r.key_in("distribution") + " is '" + std::string(name(s.distribution)) + "', a sheen NDF: it serves kinds " +
-                             one_of(takers));
+                             KeySource::one_of(takers));
 }
 
 
@@ -195,11 +184,8 @@ std::vector<int> read_size(KeyReader& r, int dims) {
 void read_auto_size(KeyReader& r, Job& s) {
   const std::string form = r.key_in("size") + ": size = \"auto\" serves kinds ";
   if (!s.kind->auto_size) {
-    std::vector<std::string> takers;
-    for (const KindInfo* k : kinds()) {
-      if (k->auto_size) takers.emplace_back(k->name);
-    }
-    r.fail("size", form + one_of(takers) + ", not " + std::string(s.kind->name));
+    const std::vector<std::string> takers = kind_names([](const KindInfo& k) { return k.auto_size; });
+    r.fail("size", form + KeySource::one_of(takers) + ", not " + std::string(s.kind->name));
   }
   if (r.text("size") != "auto") r.fail("size", r.key_in("size") + " must be an array [x, y] of integers or \"auto\"");
   s.size.assign(s.kind->dimensions, 0);
@@ -233,7 +219,7 @@ const KindInfo& read_kind(KeyReader& r) {
   if (!r.has("kind")) r.fail_entry(r.where() + " needs a key 'kind'");
   const std::string k = r.text("kind").value();
   const KindInfo* info = find_kind(k);
-  if (!info) r.fail("kind", r.key_in("kind") + " is '" + k + "', expected " + one_of(kind_names()));
+  if (!info) r.fail("kind", r.key_in("kind") + " is '" + k + "', expected " + KeySource::one_of(kind_names()));
   return *info;
 }
 
@@ -271,7 +257,7 @@ std::vector<Format> read_formats(KeyReader& r) {
     const std::optional<Format> f = format_names.parse(v);
     if (!f) {
       r.fail("formats", r.key_in("formats") + " lists " + (e.is_string() ? "'" + v + "'" : "a non-string") + ", expected " +
-                            one_of(format_names.names()));
+                            KeySource::one_of(format_names.names()));
     }
     if (std::count(out.begin(), out.end(), *f)) r.fail("formats", r.key_in("formats") + " lists '" + v + "' twice");
     out.push_back(*f);
@@ -289,7 +275,7 @@ void read_ktx2_format(KeyReader& r, TableOutput& s, bool& auto_precision, int ch
   std::vector<std::string> names;
   for (const Ktx2Format& f : known) names.push_back(f.name);
   const auto it = std::find(names.begin(), names.end(), *v);
-  if (it == names.end()) r.fail("ktx2_format", r.key_in("ktx2_format") + " is '" + *v + "', expected " + one_of(names));
+  if (it == names.end()) r.fail("ktx2_format", r.key_in("ktx2_format") + " is '" + *v + "', expected " + KeySource::one_of(names));
   const Ktx2Format& format = known[it - names.begin()];
   const std::string key = r.key_in("ktx2_format") + " is " + format.name;
   if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) r.fail("ktx2_format", key + ", but 'formats' does not list \"ktx2\"");

@@ -38,7 +38,7 @@ Axis job_ior_axis(const Job& job, int size) {
   return a;
 }
 
-std::string name(Precision p) { return p == Precision::half ? "half" : "float"; }
+std::string name(Precision p) { return std::string(precision_names(p)); }
 
 std::string extension(Format f) {
   switch (f) {

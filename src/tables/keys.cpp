@@ -17,4 +17,6 @@ std::string KeySource::one_of(const std::vector<std::string>& allowed) { return 
 
 std::string KeySource::all_of(const std::vector<std::string>& items) { return joined(items, " and "); }
 
+std::string KeySource::comma_list(const std::vector<std::string>& items) { return joined(items, ", "); }
+
 }  // namespace brdfbake

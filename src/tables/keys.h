@@ -49,6 +49,8 @@ class KeySource {
   static std::string one_of(const std::vector<std::string>& allowed);
   /// "a, b and c".
   static std::string all_of(const std::vector<std::string>& items);
+  /// "a, b, c".
+  static std::string comma_list(const std::vector<std::string>& items);
 };
 
 }  // namespace brdfbake

@@ -23,9 +23,6 @@ Table bake(const Job& job, const ProgressFn& progress = {});
 Table bake(const CombinedJob& job, const ProgressFn& progress = {});
 Table bake(const TableJob& job, const ProgressFn& progress = {});
 
-/// The channel names the job's kind produces, in its order (dfg's depend on the layout).
-std::vector<std::string> kind_channels(const Job& job);
-
 /// Every value finite, >= 0 and at most its quantity's bound (1 for albedos, A, B, F_avg, G1 and
 /// the Smith sheen; 1.1 for the renormalised Disney diffuse; none for Lambda and the fitted
 /// sheens; none for Monte Carlo values, whose noise their estimate states), allowing the value's

@@ -100,7 +100,6 @@ inline constexpr EnumNames format_names{
     std::pair{Format::png, std::string_view("png")},
     std::pair{Format::png16, std::string_view("png16")}};
 
-
 /// What every written table carries beyond its values: its file stem, storage and provenance.
 struct TableOutput {
   std::string name;

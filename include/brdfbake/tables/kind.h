@@ -3,6 +3,7 @@
 // own file under src/kinds/, and listed once, in src/kinds/registry.cpp.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -60,7 +61,7 @@ std::span<const KindInfo* const> kinds();
 const KindInfo* find_kind(std::string_view name);
 /// The kind spelled `name`; std::invalid_argument if there is none.
 const KindInfo& kind_named(std::string_view name);
-/// The kinds' names in the registry's order.
-std::vector<std::string> kind_names();
+/// The kinds' names in the registry's order: all, or those for which `taking` holds.
+std::vector<std::string> kind_names(const std::function<bool(const KindInfo&)>& taking = {});
 
 }  // namespace brdfbake

@@ -18,7 +18,8 @@ struct Tap {
   double f;
 };
 Tap tap(const Axis& a, double x) {
-  const double u = a.grid == Grid::texel_center ? x * a.size - 0.5 : x * (a.size - 1);
+  const double s = a.texture_coordinate(x);  // a flipped axis is stored in reverse (axis.h)
+  const double u = a.grid == Grid::texel_center ? s * a.size - 0.5 : s * (a.size - 1);
   const double fl = std::floor(u);
   const int i = static_cast<int>(fl);
   return {std::clamp(i, 0, a.size - 1), std::clamp(i + 1, 0, a.size - 1), u - fl};
@@ -38,8 +39,11 @@ double lookup(const Table& t, int c, double x, double y, Precision storage) {
 
 namespace {
 
-/// True if x lies between the first and the last sample of the axis (no clamping).
-bool interpolated(const Axis& a, double x) { return x >= a.coordinate(0) && x <= a.coordinate(a.size - 1); }
+/// True if x lies between the first and the last sample of the axis (no clamping), in either order.
+bool interpolated(const Axis& a, double x) {
+  const auto [lo, hi] = std::minmax(a.coordinate(0), a.coordinate(a.size - 1));
+  return x >= lo && x <= hi;
+}
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/tables/bake.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -52,6 +53,28 @@ Table transposed(const Table& t) {
     }
   }
   return out;
+}
+
+/// flip_y: the rows in reverse order, row 0 the highest y (engines that sample 1 - roughness, or
+/// upload with a bottom-left origin); the y axis says so (Axis::flipped).
+Table flipped_rows(const Table& t) {
+  Table out = t;
+  out.axes[1].flipped = !t.axes[1].flipped;
+  const size_t row = static_cast<size_t>(t.width()) * t.channel_count();
+  for (int z = 0; z < t.depth(); ++z) {
+    for (int y = 0; y < t.height(); ++y) {
+      const size_t from = t.index(0, y, z, 0), to = out.index(0, t.height() - 1 - y, z, 0);
+      std::copy_n(t.values.begin() + from, row, out.values.begin() + to);
+      std::copy_n(t.error.begin() + from, row, out.error.begin() + to);
+    }
+  }
+  return out;
+}
+
+/// unorm storage: values a hair outside [0, 1] are stored as 0 or 1 and the file says so; values
+/// further out are refused (unorm_clamp_note).
+void note_unorm_clamps(Table& t) {
+  if (const std::string note = unorm_clamp_note(t); !note.empty()) t.attributes.push_back({"unorm_clamped", note});
 }
 
 }  // namespace
@@ -106,6 +129,7 @@ Table bake_single(const Job& spec, const ProgressFn& progress) {
   Table t = spec.method == Method::automatic ? bake_automatic(spec, progress) : bake_kind(spec, progress);
   check_engine_axes(spec, t);
   if (spec.transposed) t = transposed(t);
+  if (spec.flip_y) t = flipped_rows(t);
   t.integration_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   check_bounds(t, spec);
@@ -116,19 +140,29 @@ Table bake_single(const Job& spec, const ProgressFn& progress) {
 
 }  // namespace
 
+namespace {
+
+/// What every table carries from its recipe entry beyond its values: storage and provenance.
+void finish_output(Table& t, const TableOutput& job) {
+  t.ktx2_components = job.ktx2_components;
+  t.ktx2_2d = job.ktx2_2d;
+  note_unorm_clamps(t);
+  t.attributes.push_back({"recipe_entry", job.recipe_entry});
+}
+
+}  // namespace
+
 Table bake(const Job& job, const ProgressFn& progress) {
-  if (job.auto_size) return bake_auto_size(job, progress);
+  if (job.auto_size) return bake_auto_size(job, progress);  // its trials' bakes finish them
   Table t = bake_single(job, progress);
   t.storage = job.precision;
-  t.ktx2_components = job.ktx2_components;
-  t.attributes.push_back({"recipe_entry", job.recipe_entry});
+  finish_output(t, job);
   return t;
 }
 
 Table bake(const CombinedJob& job, const ProgressFn& progress) {
   Table t = bake_combined(job, progress);
-  t.ktx2_components = job.ktx2_components;
-  t.attributes.push_back({"recipe_entry", job.recipe_entry});
+  finish_output(t, job);
   return t;
 }
 

@@ -4,6 +4,7 @@
 #include <Imath/half.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 #include "io/description.h"
@@ -21,8 +22,19 @@ std::string identifier(const std::string& name) {
   return id;
 }
 
-/// The values as C literals: IEEE binary16 bits for half storage, round-trip floats otherwise,
-/// `per_line` to a line.
+/// How data[] holds the values: its element type and, in words, what an element is.
+struct LiteralForm {
+  std::string type, text;
+};
+LiteralForm literal_form(const Table& t) {
+  if (t.storage == Precision::half) return {"std::uint16_t", "IEEE binary16 bits"};
+  if (!is_unorm(t.storage)) return {"float", "float"};
+  const std::string bits = t.storage == Precision::unorm16 ? "16" : "8";
+  return {"std::uint" + bits + "_t", bits + "-bit unsigned normalised integers k, value = k / " + format_number(unorm_scale(t.storage))};
+}
+
+/// The values as C literals: IEEE binary16 bits for half storage, the integers k of k / 65535 or
+/// k / 255 for unorm, round-trip floats otherwise; `per_line` to a line.
 std::string literals(const Table& t, int per_line) {
   std::string s;
   char buf[32];
@@ -30,6 +42,8 @@ std::string literals(const Table& t, int per_line) {
     const float f = static_cast<float>(t.values[i]);
     if (t.storage == Precision::half) {
       std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(half(f).bits()));
+    } else if (is_unorm(t.storage)) {
+      std::snprintf(buf, sizeof buf, "%ld", std::lround(stored_value(t.values[i], t.storage) * unorm_scale(t.storage)));
     } else {
       std::snprintf(buf, sizeof buf, "%.9gf", f);
     }
@@ -52,7 +66,8 @@ std::string quoted(const std::string& v) {
 
 /// Where the first values are, in words.
 std::string order(const Table& t) {
-  return t.dimensions() > 1 ? "row 0 = the lowest " + t.axes[1].name : "value i = " + t.axes[0].name + " sample i";
+  if (t.dimensions() < 2) return "value i = " + t.axes[0].name + " sample i";
+  return "row 0 = the " + std::string(t.axes[1].flipped ? "highest " : "lowest ") + t.axes[1].name + (t.axes[1].flipped ? " (flip_y)" : "");
 }
 
 std::string shape(const Table& t) {
@@ -91,7 +106,11 @@ std::string c_header(const Table& t) {
   const bool half_bits = t.storage == Precision::half;
   s += std::string("/// ") + (half_bits ? "IEEE 754 binary16 bits of each value." : "Each value, as float.") + "\n";
   s += std::string("inline constexpr bool half_bits = ") + (half_bits ? "true" : "false") + ";\n";
-  s += std::string("inline constexpr ") + (half_bits ? "std::uint16_t" : "float") + " data[width * height * depth * channels] = {\n";
+  if (is_unorm(t.storage)) {
+    s += "/// data[] holds " + literal_form(t).text + ": divide by unorm_scale (precision " + name(t.storage) + ").\n";
+    s += "inline constexpr float unorm_scale = " + format_number(unorm_scale(t.storage)) + ".0f;\n";
+  }
+  s += "inline constexpr " + literal_form(t).type + " data[width * height * depth * channels] = {\n";
   s += literals(t, 8) + "};\n\n}  // namespace brdfbake_tables::" + id + "\n";
   return s;
 }
@@ -99,7 +118,7 @@ std::string c_header(const Table& t) {
 std::string c_include(const Table& t) {
   std::string channels;
   for (int c = 0; c < t.channel_count(); ++c) channels += (c ? ", " : "") + t.channels[c].name;
-  return "// " + t.name + ": brdfbake " + version + ", " + shape(t) + " " + (t.storage == Precision::half ? "IEEE binary16 bits" : "float") +
+  return "// " + t.name + ": brdfbake " + version + ", " + shape(t) + " " + literal_form(t).text +
          ", channels " + channels + " interleaved, " + order(t) + "\n" +
          literals(t, 8);
 }

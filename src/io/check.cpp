@@ -5,6 +5,8 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <csetjmp>
 #include <cstdlib>
 #include <cstring>
@@ -107,9 +109,9 @@ Description png_texts(png_structp png, png_infop info) {
   return keys;
 }
 
-/// The samples of a data PNG, `components` per pixel, as stored / 65535.
+/// The samples of a data PNG, `components` per pixel, as stored / 65535 (stored / 255 if 8-bit).
 struct PngPixels {
-  int width = 0, height = 0, components = 0;
+  int width = 0, height = 0, components = 0, bits = 16;
   std::vector<double> values;
   Description keys;
 };
@@ -125,13 +127,14 @@ PngPixels read_png_pixels(const std::string& bytes, const std::string& path) {
   png_set_read_fn(png, &source, PngSource::read);
   PngHeader h;
   bool ok = read_png_header(png, info, h);
-  const bool data = ok && h.bit_depth == 16 && (h.colour_type == PNG_COLOR_TYPE_RGB || h.colour_type == PNG_COLOR_TYPE_RGBA);
+  const bool data = ok && (h.bit_depth == 16 || h.bit_depth == 8) &&
+                    (h.colour_type == PNG_COLOR_TYPE_RGB || h.colour_type == PNG_COLOR_TYPE_RGBA);
   PngPixels p;
   std::vector<png_byte> samples;
   if (data) {
-    p.width = static_cast<int>(h.width), p.height = static_cast<int>(h.height);
+    p.width = static_cast<int>(h.width), p.height = static_cast<int>(h.height), p.bits = h.bit_depth;
     p.components = h.colour_type == PNG_COLOR_TYPE_RGBA ? 4 : 3;
-    const size_t row_bytes = size_t(h.width) * p.components * 2;  // at most 4096 x 4 x 2: no overflow
+    const size_t row_bytes = size_t(h.width) * p.components * (p.bits / 8);  // at most 4096 x 4 x 2: no overflow
     samples.resize(row_bytes * h.height);
     std::vector<png_bytep> rows;
     for (png_uint_32 y = 0; y < h.height; ++y) rows.push_back(samples.data() + y * row_bytes);
@@ -140,9 +143,13 @@ PngPixels read_png_pixels(const std::string& bytes, const std::string& path) {
   }
   png_destroy_read_struct(&png, &info, nullptr);
   if (!ok) throw ReadError(one_line(path + ": not a readable PNG file (" + source.error + ")"));
-  if (!data) throw ReadError(path + ": not a data PNG (brdfbake's are 16-bit RGB or RGBA)");
-  p.values.reserve(samples.size() / 2);
-  for (size_t i = 0; i + 1 < samples.size(); i += 2) p.values.push_back((samples[i] << 8 | samples[i + 1]) / 65535.0);
+  if (!data) throw ReadError(path + ": not a data PNG (brdfbake's are 16-bit or 8-bit RGB or RGBA)");
+  p.values.reserve(samples.size() / (p.bits / 8));
+  if (p.bits == 8) {
+    for (png_byte b : samples) p.values.push_back(b / 255.0);
+  } else {
+    for (size_t i = 0; i + 1 < samples.size(); i += 2) p.values.push_back((samples[i] << 8 | samples[i + 1]) / 65535.0);
+  }
   return p;
 }
 
@@ -174,11 +181,19 @@ Description header_comments(const std::string& text) {
 }
 
 /// The literal at `begin` in the writer's forms only: "0x" and hex digits for half bits (strtoul
-/// alone would read "12" as 0x12), decimal floats otherwise (strtof alone would read "0x3c00" as
-/// 15360). `end` receives where it ends (`begin` if there is none); NaN for impossible bits.
-double literal_value(char* begin, bool half_bits, char** end) {
+/// alone would read "12" as 0x12), decimal integers k <= 2^bits - 1 for unorm (value k / (2^bits
+/// - 1)), decimal floats otherwise (strtof alone would read "0x3c00" as 15360). `end` receives
+/// where it ends (`begin` if there is none); NaN for impossible bits or integers.
+double literal_value(char* begin, PixelType pixels, char** end) {
   *end = begin;
+  const bool half_bits = pixels == PixelType::half, unorm = pixels == PixelType::unorm16 || pixels == PixelType::unorm8;
   if ((std::strncmp(begin, "0x", 2) == 0) != half_bits) return 0;
+  if (unorm) {
+    if (!std::isdigit(static_cast<unsigned char>(*begin))) return 0;
+    const double scale = 1 / storage_unit(pixels, 0);
+    const unsigned long k = std::strtoul(begin, end, 10);
+    return k <= scale ? k / scale : NAN;
+  }
   if (!half_bits) {
     const double v = std::strtof(begin, end);
     if (**end == 'f') ++*end;
@@ -190,8 +205,8 @@ double literal_value(char* begin, bool half_bits, char** end) {
   return bits <= 0xffff ? static_cast<float>(h) : NAN;
 }
 
-/// The comma-separated literals of `text`: "0x3c00" half bits, or "0.5f" floats.
-std::vector<double> literal_values(const std::string& text, bool half_bits, const std::string& path) {
+/// The comma-separated literals of `text`: "0x3c00" half bits, "65535" unorm integers, or "0.5f" floats.
+std::vector<double> literal_values(const std::string& text, PixelType pixels, const std::string& path) {
   std::vector<double> values;
   std::string token;
   std::istringstream in(text);
@@ -200,15 +215,25 @@ std::vector<double> literal_values(const std::string& text, bool half_bits, cons
     if (first == std::string::npos) continue;
     char* begin = token.data() + first;
     char* end = nullptr;
-    const double v = literal_value(begin, half_bits, &end);
+    const double v = literal_value(begin, pixels, &end);
     const size_t rest = std::strspn(end, " \t\r\n");
     if (end == begin || end[rest] != '\0' || !std::isfinite(v)) {
-      throw ReadError(one_line(path + ": value " + std::to_string(values.size()) + " is not a " +
-                               (half_bits ? "half-bits" : "float") + " literal: " + token.substr(first, 40)));
+      const std::string form = pixels == PixelType::half ? "half-bits" : pixels == PixelType::float32 ? "float" : name(pixels);
+      throw ReadError(one_line(path + ": value " + std::to_string(values.size()) + " is not a " + form + " literal: " + token.substr(first, 40)));
     }
     values.push_back(v);
   }
   return values;
+}
+
+/// The pixel type a header or .inc states: half bits, unorm integers with their scale, or floats.
+PixelType stated_pixels(const std::string& text, bool half_bits) {
+  if (half_bits) return PixelType::half;
+  if (text.find("unorm_scale = 65535.0f;") != std::string::npos || text.find("value = k / 65535") != std::string::npos) {
+    return PixelType::unorm16;
+  }
+  if (text.find("unorm_scale = 255.0f;") != std::string::npos || text.find("value = k / 255") != std::string::npos) return PixelType::unorm8;
+  return PixelType::float32;
 }
 
 // ---- the comparisons ---------------------------------------------------------------------------
@@ -229,26 +254,24 @@ TableDiff check_table_file(const Table& t, const std::string& path, const DiffTo
 
 TableDiff check_data_png(const Table& t, const std::string& path, const DiffTolerance& tol) {
   const Table golden = decode_data_png(read_input(path, max_table_bytes, "the golden file"), path);
-  return diff_tables(golden, decode_data_png(data_png(t), path), tol, PixelType::unorm16, PixelType::unorm16);
+  const Table candidate = decode_data_png(data_png(t), path);
+  return diff_tables(golden, candidate, tol, pixel_type(golden.storage), pixel_type(candidate.storage));
 }
 
-/// A parsed header's pixel type: half bits or floats.
-PixelType header_pixels(bool half) { return half ? PixelType::half : PixelType::float32; }
-
 TableDiff check_header(const Table& t, const std::string& path, const DiffTolerance& tol) {
-  bool golden_half = false, new_half = false;
-  const Table golden = parse_c_header(read_input(path, max_text_bytes, "the golden file"), path, golden_half);
-  const Table candidate = parse_c_header(c_header(t), path, new_half);
-  return diff_tables(golden, candidate, tol, header_pixels(golden_half), header_pixels(new_half));
+  PixelType golden_pixels{}, new_pixels{};
+  const Table golden = parse_c_header(read_input(path, max_text_bytes, "the golden file"), path, golden_pixels);
+  const Table candidate = parse_c_header(c_header(t), path, new_pixels);
+  return diff_tables(golden, candidate, tol, golden_pixels, new_pixels);
 }
 
 /// An .inc holds only values: both sides take the bake's shape, and the golden states no error
 /// estimate (its tolerance is one unit of storage rounding).
 TableDiff check_include(const Table& t, const std::string& path, const DiffTolerance& tol) {
-  bool golden_half = false, new_half = false;
+  PixelType golden_pixels{}, new_pixels{};
   Table golden = t, candidate = t;
-  golden.values = parse_c_include(read_input(path, max_text_bytes, "the golden file"), path, golden_half);
-  candidate.values = parse_c_include(c_include(t), path, new_half);
+  golden.values = parse_c_include(read_input(path, max_text_bytes, "the golden file"), path, golden_pixels);
+  candidate.values = parse_c_include(c_include(t), path, new_pixels);
   std::fill(golden.error.begin(), golden.error.end(), 0.0);
   if (golden.values.size() != candidate.values.size()) {
     TableDiff d;
@@ -257,7 +280,7 @@ TableDiff check_include(const Table& t, const std::string& path, const DiffToler
                            std::to_string(candidate.values.size()));
     return d;
   }
-  return diff_tables(golden, candidate, tol, header_pixels(golden_half), header_pixels(new_half));
+  return diff_tables(golden, candidate, tol, golden_pixels, new_pixels);
 }
 
 /// The first byte at which a and b differ (the shorter one's length if one is a prefix of the other).
@@ -314,22 +337,23 @@ Table decode_data_png(const std::string& bytes, const std::string& path) {
   }
   t.error.assign(t.values.size(), 0.0);
   apply_description(t, p.keys, names);
+  t.storage = p.bits == 8 ? Precision::unorm8 : Precision::unorm16;  // what the file holds, whatever it says
   return t;
 }
 
-Table parse_c_header(const std::string& text, const std::string& path, bool& half) {
+Table parse_c_header(const std::string& text, const std::string& path, PixelType& pixels) {
   const int w = header_constant(text, "width", 65536, path), h = header_constant(text, "height", 65536, path);
   const int d = header_constant(text, "depth", 65536, path), n = header_constant(text, "channels", 4, path);
-  half = text.find("inline constexpr bool half_bits = true;") != std::string::npos;
   const size_t open = text.find("data[width * height * depth * channels] = {");
   const size_t close = open == std::string::npos ? open : text.find("};", open);
   if (close == std::string::npos) throw ReadError(path + ": not a brdfbake C header (no data[] array)");
   const size_t first = text.find('{', open) + 1;
+  pixels = stated_pixels(text.substr(0, open), text.find("inline constexpr bool half_bits = true;") != std::string::npos);
   Table t;
   t.axes = generic_axes(w, h, d);
   const std::vector<std::string> names = described_channel_names(n);
   for (const std::string& c : names) t.channels.push_back({c, ""});
-  t.values = literal_values(text.substr(first, close - first), half, path);
+  t.values = literal_values(text.substr(first, close - first), pixels, path);
   // Each constant is at most 65536 (channels 4): the product fits in 64 bits.
   const uint64_t expected = uint64_t(w) * uint64_t(h) * uint64_t(d) * uint64_t(n);
   if (t.values.size() != expected) {
@@ -340,11 +364,12 @@ Table parse_c_header(const std::string& text, const std::string& path, bool& hal
   return t;
 }
 
-std::vector<double> parse_c_include(const std::string& text, const std::string& path, bool& half) {
+std::vector<double> parse_c_include(const std::string& text, const std::string& path, PixelType& pixels) {
   const size_t newline = text.find('\n');
   if (text.rfind("// ", 0) != 0 || newline == std::string::npos) throw ReadError(path + ": not a brdfbake .inc file (no comment line)");
-  half = text.substr(0, newline).find("IEEE binary16 bits") != std::string::npos;
-  return literal_values(text.substr(newline + 1), half, path);
+  const std::string comment = text.substr(0, newline);
+  pixels = stated_pixels(comment, comment.find("IEEE binary16 bits") != std::string::npos);
+  return literal_values(text.substr(newline + 1), pixels, path);
 }
 
 void check_table(const Table& t, const TableOutput& spec, const std::string& golden_dir, const DiffTolerance& tol,

@@ -13,19 +13,20 @@
 
 namespace brdfbake {
 
-/// A data PNG (io/data_png.h) read back: v = stored / 65535 per channel, the channels and the
-/// self-description from its iTXt chunks (a PNG without them: every component a channel).
-/// Throws ReadError naming `path` for anything but a 16-bit RGB or RGBA PNG.
+/// A data PNG (io/data_png.h) read back: v = stored / 65535 per channel (stored / 255 if 8-bit),
+/// the channels and the self-description from its iTXt chunks (a PNG without them: every
+/// component a channel); storage unorm16 or unorm8 by its bit depth. Throws ReadError naming
+/// `path` for anything but a 16-bit or 8-bit RGB or RGBA PNG.
 Table decode_data_png(const std::string& bytes, const std::string& path);
 
 /// The table of a NAME.h (io/c_header.h) parsed back: its shape from the constants, its values
-/// from `data[]` (half bits or float literals), the self-description from the comment block.
-/// `half` receives whether it holds half bits. Throws ReadError naming `path`.
-Table parse_c_header(const std::string& text, const std::string& path, bool& half);
+/// from `data[]` (half bits, unorm integers or float literals), the self-description from the
+/// comment block. `pixels` receives what it holds. Throws ReadError naming `path`.
+Table parse_c_header(const std::string& text, const std::string& path, PixelType& pixels);
 
-/// The values of a NAME.inc (io/c_header.h) parsed back; `half` receives whether its comment line
-/// says they are IEEE binary16 bits. Throws ReadError naming `path`.
-std::vector<double> parse_c_include(const std::string& text, const std::string& path, bool& half);
+/// The values of a NAME.inc (io/c_header.h) parsed back; `pixels` receives what its comment line
+/// says they are (IEEE binary16 bits, unorm integers k / 65535 or k / 255, floats). Throws ReadError naming `path`.
+std::vector<double> parse_c_include(const std::string& text, const std::string& path, PixelType& pixels);
 
 /// Compares every file `spec` lists for the baked table `t` (as the writers would store it, previews
 /// drawn with `preview`) with its copy in `golden_dir`; a missing copy goes to out.one_sided.

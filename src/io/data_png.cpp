@@ -15,18 +15,23 @@ namespace brdfbake {
 
 namespace {
 
-constexpr double full_scale = 65535;
+/// The PNG's samples: 8-bit for unorm8 storage, 16-bit otherwise (unorm16, and the float
+/// precisions as glTF-Sample-Viewer's 16-bit LUTs hold them).
+Precision png_precision(const Table& t) { return t.storage == Precision::unorm8 ? Precision::unorm8 : Precision::unorm16; }
+int bit_depth(const Table& t) { return png_precision(t) == Precision::unorm8 ? 8 : 16; }
 
-/// 16-bit samples, big-endian as PNG stores them, row by row: round(65535 v).
+/// The samples, big-endian as PNG stores them, row by row: round((2^bits - 1) v).
 std::vector<png_byte> samples(const Table& t, int components) {
+  const Precision p = png_precision(t);
+  const double scale = unorm_scale(p);
   std::vector<png_byte> out;
   out.reserve(t.values.size() / t.channel_count() * components * 2);
   for (int y = 0; y < t.height(); ++y) {
     for (int x = 0; x < t.width(); ++x) {
       for (int c = 0; c < components; ++c) {
         const double v = c < t.channel_count() ? t.at(x, y, c) : 0;
-        const auto s = static_cast<unsigned>(std::lround(std::clamp(v, 0.0, 1.0) * full_scale));
-        out.push_back(static_cast<png_byte>(s >> 8));
+        const auto s = static_cast<unsigned>(std::lround(stored_value(v, p) * scale));
+        if (p == Precision::unorm16) out.push_back(static_cast<png_byte>(s >> 8));
         out.push_back(static_cast<png_byte>(s & 0xff));
       }
     }
@@ -65,7 +70,7 @@ struct Encoder {
 bool encode(png_structp png, png_infop info, const Table& t, int components, std::vector<png_bytep>& rows,
             std::vector<png_text>& texts) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, t.width(), t.height(), 16, components == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
+  png_set_IHDR(png, info, t.width(), t.height(), bit_depth(t), components == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));
   png_set_compression_level(png, 9);  // fixed settings, no tIME: the same table, the same bytes
@@ -82,9 +87,11 @@ std::string data_png(const Table& t) {
   const int components = t.channel_count() == 4 ? 4 : 3;
   std::vector<png_byte> pixels = samples(t, components);
   std::vector<png_bytep> rows;
-  for (int y = 0; y < t.height(); ++y) rows.push_back(&pixels[size_t(y) * t.width() * components * 2]);
+  for (int y = 0; y < t.height(); ++y) rows.push_back(&pixels[size_t(y) * t.width() * components * bit_depth(t) / 8]);
   Description keys = describe(t);
-  keys.push_back({"brdfbake:data_png", "linear data, v = stored / 65535 per channel; R, G, B = the channels in order, unused = 0"});
+  const std::string scale = format_number(unorm_scale(png_precision(t)));
+  keys.push_back({"brdfbake:data_png", "linear data, " + std::to_string(bit_depth(t)) + "-bit, v = stored / " + scale +
+                                           " per channel; R, G, B = the channels in order, unused = 0"});
   if (const std::string note = clamp_note(t); !note.empty()) keys.push_back({"brdfbake:clamped", note});
   std::vector<png_text> texts;
   for (auto& [k, v] : keys) {

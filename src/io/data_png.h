@@ -11,7 +11,8 @@
 
 namespace brdfbake {
 
-/// The PNG bytes of a 1-D or 2-D table of 1 to 4 channels with values in [0, 1]: row 0 of the
+/// The PNG bytes of a 1-D or 2-D table of 1 to 4 channels with values in [0, 1], 16-bit (8-bit,
+/// v = stored / 255, for unorm8 storage): row 0 of the
 /// table is the first (top) row of the image; 1 or 2 channels fill R (and G), B = 0; 4 channels
 /// give RGBA. tEXt chunks carry the self-description (io/description.h). Deterministic: no time.
 /// Throws OutputError for any other table.

@@ -28,7 +28,34 @@ std::vector<double> storage_error(const Table& t) {
   return worst;
 }
 
+std::vector<double> error_bound(const Table& t) {
+  const int n = t.channel_count();
+  std::vector<double> bound(n, 0.0);
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double rounding = std::abs(stored_value(t.values[i], t.storage) - t.values[i]);
+    bound[i % n] = std::max(bound[i % n], t.error[i] + rounding);
+  }
+  return bound;
+}
+
 namespace {
+
+/// Which end of the y axis row 0 holds.
+std::string first_row_text(const Table& t) {
+  const std::string lowest_row = t.axes.size() > 1 ? t.axes[1].name : std::string("value");
+  const bool flipped = t.axes.size() > 1 && t.axes[1].flipped;
+  return "row 0 is the first row in the file (top in image viewers) and holds the " + std::string(flipped ? "highest " : "lowest ") +
+         lowest_row + (flipped ? " (flip_y: the rows in reverse)" : "");
+}
+
+/// The stored error of each channel: "error_bound.R" etc. A table read back from a file keeps the
+/// file's own entries (its values are already rounded, so the rounding would read as 0).
+void add_error_bound(const Table& t, const std::vector<std::string>& names, Description& d) {
+  if (!t.attribute("error_bound").empty()) return;
+  const std::vector<double> bound = error_bound(t);
+  d.push_back({"brdfbake:error_bound", format_number(*std::max_element(bound.begin(), bound.end()), 3)});
+  for (int c = 0; c < t.channel_count(); ++c) d.push_back({"brdfbake:error_bound." + names[c], format_number(bound[c], 3)});
+}
 
 std::string axis_summary(const Axis& a, const std::string& direction) {
   return a.name + " (" + a.mapping_text() + ") at " + a.sampling_text() + ", " + direction;
@@ -52,11 +79,9 @@ Description describe(const Table& t) {
     add("channel." + names[c], t.channels[c].name + ": " + t.channels[c].meaning);
   }
   const char* axis_key[3] = {"x", "y", "z"};
-  const std::string lowest_row = t.axes.size() > 1 ? t.axes[1].name : std::string("value");
   const std::string direction[3] = {
       t.axes.size() == 1 ? "sample i in column i of a single row" : "sample i in column i (left to right)",
-      "sample j in row j; row 0 is the first row in the file (top in image viewers) and holds the lowest " +
-          lowest_row,
+      "sample j in row j; " + first_row_text(t),
       "sample k in slice k (image k of a 3-D texture); slice 0 is the first in the file"};
   for (size_t k = 0; k < t.axes.size(); ++k) {
     const Axis& a = t.axes[k];
@@ -70,6 +95,7 @@ Description describe(const Table& t) {
     if (a.lo != 0 || a.hi != 1) add(key + ".range", format_number(a.lo, 17) + " " + format_number(a.hi, 17));
     if (a.shift != 0) add(key + ".shift", format_number(a.shift, 17));
     if (a.min_x != 0 || a.max_x != 1) add(key + ".clamp", format_number(a.min_x, 17) + " " + format_number(a.max_x, 17));
+    if (a.flipped) add(key + ".flipped", "true");
   }
   for (const auto& [k, v] : t.attributes) add(k, v);
   add("error_estimate", format_number(t.max_error(), 3));
@@ -77,8 +103,11 @@ Description describe(const Table& t) {
     add("error_estimate." + names[c], format_number(t.max_error(c), 3));
   }
   add("precision", name(t.storage));
-  const std::vector<double> rounding = storage_error(t);
-  add("storage_error", format_number(*std::max_element(rounding.begin(), rounding.end()), 3));
+  if (t.attribute("storage_error").empty()) {
+    const std::vector<double> rounding = storage_error(t);
+    add("storage_error", format_number(*std::max_element(rounding.begin(), rounding.end()), 3));
+  }
+  add_error_bound(t, names, d);
   return d;
 }
 

@@ -21,6 +21,10 @@ std::vector<std::string> file_channel_names(int count);
 /// Largest |stored - value| per channel after rounding to the table's storage precision.
 std::vector<double> storage_error(const Table& t);
 
+/// The stated total error per channel: the largest error estimate + |stored - value| over its
+/// values, the integration's error and the storage rounding (a unorm quantum's half) together.
+std::vector<double> error_bound(const Table& t);
+
 /// Ordered "brdfbake:..." keys and values describing `t` as stored.
 Description describe(const Table& t);
 

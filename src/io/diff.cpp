@@ -121,6 +121,7 @@ bool TableDiff::equal() const {
 }
 
 int64_t ulp_distance(double a, double b, Precision p) {
+  if (is_unorm(p)) return ulp_distance(a, b, pixel_type(p));
   // Map each value to an integer that is monotone in the value (sign-magnitude to two's complement).
   auto ordinal = [p](double v) -> int64_t {
     if (p == Precision::half) {
@@ -133,14 +134,31 @@ int64_t ulp_distance(double a, double b, Precision p) {
   return std::abs(ordinal(a) - ordinal(b));
 }
 
+namespace {
+
+/// The storage precision of a pixel type.
+Precision precision_of(PixelType p) {
+  switch (p) {
+    case PixelType::unorm8: return Precision::unorm8;
+    case PixelType::unorm16: return Precision::unorm16;
+    case PixelType::half: return Precision::half;
+    case PixelType::float32: break;
+  }
+  return Precision::float32;
+}
+
+}  // namespace
+
 int64_t ulp_distance(double a, double b, PixelType p) {
-  if (p != PixelType::unorm16) return ulp_distance(a, b, p == PixelType::half ? Precision::half : Precision::float32);
-  // Steps of 1 / 65535 (the values of a data PNG are k / 65535 exactly, so llround recovers k).
-  return std::abs(std::llround(a * 65535.0) - std::llround(b * 65535.0));
+  const Precision q = precision_of(p);
+  if (!is_unorm(q)) return ulp_distance(a, b, q);
+  // Steps of 1 / (2^bits - 1) (unorm values are k / 65535 or k / 255 exactly, so llround recovers k).
+  return std::abs(std::llround(a * unorm_scale(q)) - std::llround(b * unorm_scale(q)));
 }
 
 std::string name(PixelType p) {
   switch (p) {
+    case PixelType::unorm8: return "8-bit unsigned normalised";
     case PixelType::unorm16: return "16-bit unsigned normalised";
     case PixelType::half: return "half";
     case PixelType::float32: break;
@@ -148,12 +166,20 @@ std::string name(PixelType p) {
   return "float";
 }
 
-PixelType pixel_type(Precision p) { return p == Precision::half ? PixelType::half : PixelType::float32; }
+PixelType pixel_type(Precision p) {
+  switch (p) {
+    case Precision::unorm8: return PixelType::unorm8;
+    case Precision::unorm16: return PixelType::unorm16;
+    case Precision::half: return PixelType::half;
+    case Precision::float32: break;
+  }
+  return PixelType::float32;
+}
 
 PixelType coarser(PixelType a, PixelType b) { return std::min(a, b); }  // the enum is ordered coarse to fine
 
 double storage_unit(PixelType p, double v) {
-  if (p == PixelType::unorm16) return 1.0 / 65535.0;
+  if (is_unorm(precision_of(p))) return 1.0 / unorm_scale(precision_of(p));
   // The exponent of |v|, clamped at the smallest normal one (subnormals share its spacing).
   const bool is_half = p == PixelType::half;
   const int min_exponent = is_half ? -14 : -126, mantissa_bits = is_half ? 10 : 23;
@@ -276,8 +302,7 @@ TableDiff diff_files(const std::string& golden, const std::string& candidate, co
   // The pixel types as read_table found them: a pipe (diff g.exr <(cat n.exr)) cannot be opened again.
   ReadFacts golden_file, candidate_file;
   const Table g = read_table(golden, &golden_file), n = read_table(candidate, &candidate_file);
-  const auto pixels = [](const ReadFacts& f) { return f.pixels == Precision::half ? PixelType::half : PixelType::float32; };
-  TableDiff d = diff_tables(g, n, tol, pixels(golden_file), pixels(candidate_file));
+  TableDiff d = diff_tables(g, n, tol, pixel_type(golden_file.pixels), pixel_type(candidate_file.pixels));
   d.golden = golden, d.candidate = candidate;
   return d;
 }

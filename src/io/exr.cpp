@@ -49,6 +49,22 @@ class TemporaryStream : public Imf::OStream {
 
 }  // namespace
 
+namespace {
+
+/// EXR has no unsigned normalised pixel type: unorm16 and unorm8 tables are stored as FLOAT
+/// holding the quantised values k / (2^bits - 1), the values the KTX2 and the data PNG hold (a
+/// float recovers k exactly, so the files agree bit for bit after rounding), and the file says so.
+/// Refusing instead would take EXR from the engines' presets (ue4: EXR and KTX2); HALF would
+/// round the quantised values again.
+std::string unorm_note(const Table& t) {
+  if (!is_unorm(t.storage)) return "";
+  const std::string scale = format_number(unorm_scale(t.storage));
+  return "FLOAT pixels holding the " + name(t.storage) + " values k / " + scale + " exactly as the KTX2 and data PNG store them " +
+         "(EXR has no unsigned normalised type; k = round(" + scale + " v))";
+}
+
+}  // namespace
+
 // A 3-D table is stored as its z slices one below the other (slice 0 at the top): an image of
 // width x (height * depth) pixels; brdfbake:axis.z says so and the reader splits it again.
 void write_exr(const Table& t, const std::string& path) {
@@ -61,6 +77,7 @@ void write_exr(const Table& t, const std::string& path) {
   for (const std::string& c : names) header.channels().insert(c, Imf::Channel(type));
   header.insert("oiio:ColorSpace", Imf::StringAttribute("Raw"));
   for (const auto& [key, value] : describe(t)) header.insert(key, Imf::StringAttribute(value));
+  if (const std::string note = unorm_note(t); !note.empty()) header.insert("brdfbake:exr_pixels", Imf::StringAttribute(note));
 
   // The frame buffer must hold the channels' own type: round to half (to nearest even) here.
   const bool is_half = t.storage == Precision::half;
@@ -68,7 +85,7 @@ void write_exr(const Table& t, const std::string& path) {
   std::vector<half> halves;
   for (double v : t.values) {
     if (is_half) halves.push_back(half(static_cast<float>(v)));
-    else floats.push_back(static_cast<float>(v));
+    else floats.push_back(static_cast<float>(stored_value(v, is_unorm(t.storage) ? t.storage : Precision::float32)));
   }
   char* base = is_half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(floats.data());
   const size_t size = is_half ? sizeof(half) : sizeof(float);

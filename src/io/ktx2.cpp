@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// KTX 2.0 for float lookup tables. Section numbers are those of the KTX 2.0 specification
+// KTX 2.0 for lookup tables: float and UNORM formats. Section numbers are those of the KTX 2.0 specification
 // (ktxspec.adoc) and, for the descriptor, of the Khronos Data Format Specification ("KDF") 1.3+;
 // the facts used are collected in shared/docs/ktx2.md.
 #include "io/ktx2.h"
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -38,19 +39,30 @@ constexpr char three_in_four[] =
 constexpr char by_recipe[] = "0 in every texel, not part of the table (the recipe's ktx2_format)";
 const char* const component_names[] = {"R", "G", "B", "A"};
 
-/// An uncompressed signed float format (§3.2 vkFormat, with Vulkan's enum values).
+/// An uncompressed format (§3.2 vkFormat, with Vulkan's enum values): signed float, or unsigned
+/// normalised integers (UNORM: k / (2^bits - 1)).
 struct TexelFormat {
   uint32_t vk_format;
   const char* name;
   int channels;
+  Precision precision;
   uint32_t type_size;  ///< §3.3: bytes of one component
   uint32_t texel_bytes() const { return channels * type_size; }
 };
 
 constexpr TexelFormat formats[] = {
-    {76, "VK_FORMAT_R16_SFLOAT", 1, 2},  {83, "VK_FORMAT_R16G16_SFLOAT", 2, 2},
-    {97, "VK_FORMAT_R16G16B16A16_SFLOAT", 4, 2}, {100, "VK_FORMAT_R32_SFLOAT", 1, 4},
-    {103, "VK_FORMAT_R32G32_SFLOAT", 2, 4}, {109, "VK_FORMAT_R32G32B32A32_SFLOAT", 4, 4},
+    {76, "VK_FORMAT_R16_SFLOAT", 1, Precision::half, 2},
+    {83, "VK_FORMAT_R16G16_SFLOAT", 2, Precision::half, 2},
+    {97, "VK_FORMAT_R16G16B16A16_SFLOAT", 4, Precision::half, 2},
+    {100, "VK_FORMAT_R32_SFLOAT", 1, Precision::float32, 4},
+    {103, "VK_FORMAT_R32G32_SFLOAT", 2, Precision::float32, 4},
+    {109, "VK_FORMAT_R32G32B32A32_SFLOAT", 4, Precision::float32, 4},
+    {70, "VK_FORMAT_R16_UNORM", 1, Precision::unorm16, 2},
+    {77, "VK_FORMAT_R16G16_UNORM", 2, Precision::unorm16, 2},  // UE4's G16R16 PreIntegratedGF
+    {91, "VK_FORMAT_R16G16B16A16_UNORM", 4, Precision::unorm16, 2},
+    {9, "VK_FORMAT_R8_UNORM", 1, Precision::unorm8, 1},
+    {16, "VK_FORMAT_R8G8_UNORM", 2, Precision::unorm8, 1},
+    {37, "VK_FORMAT_R8G8B8A8_UNORM", 4, Precision::unorm8, 1},
 };
 
 }  // namespace
@@ -58,8 +70,7 @@ constexpr TexelFormat formats[] = {
 std::vector<Ktx2Format> ktx2_formats() {
   std::vector<Ktx2Format> out;
   for (const TexelFormat& f : formats) {
-    out.push_back({std::string(f.name).substr(std::string("VK_FORMAT_").size()), f.channels,
-                   f.type_size == 2 ? Precision::half : Precision::float32});
+    out.push_back({std::string(f.name).substr(std::string("VK_FORMAT_").size()), f.channels, f.precision});
   }
   return out;
 }
@@ -75,9 +86,8 @@ int components_of(const Table& t) {
 /// The format a table is stored in: its components at its storage precision.
 const TexelFormat& format_of(const Table& t) {
   const int channels = components_of(t);
-  const uint32_t type_size = t.storage == Precision::half ? 2 : 4;
   for (const TexelFormat& f : formats) {
-    if (f.channels == channels && f.type_size == type_size) return f;
+    if (f.channels == channels && f.precision == t.storage) return f;
   }
   throw std::invalid_argument("KTX2 tables have 1 to 4 channels, not " + std::to_string(t.channel_count()));
 }
@@ -148,8 +158,21 @@ uint64_t level_alignment(const TexelFormat& f) { return std::lcm(uint64_t(f.texe
 // ---------------------------------------------------------------------------------------------
 // Data Format Descriptor (§3.10): one basic block, written word by word (KDF §5).
 
+/// The sample's channelType qualifiers and its range (KDF §5.15-5.17): FLOAT | SIGNED with
+/// -1.0f and 1.0f for the float formats, even 16-bit ones (dfdutils' createdfd.c does the same);
+/// none with 0 and 2^bits - 1 for UNORM (the integers that stand for 0.0 and 1.0).
+struct SampleRange {
+  uint32_t qualifiers, lower, upper;
+};
+SampleRange sample_range(const TexelFormat& f) {
+  if (is_unorm(f.precision)) return {0, 0, static_cast<uint32_t>(unorm_scale(f.precision))};
+  return {0xC0, std::bit_cast<uint32_t>(-1.0f), std::bit_cast<uint32_t>(1.0f)};  // FLOAT 0x80 | SIGNED 0x40
+}
+
 /// dfdTotalSize followed by the basic descriptor block the spec gives for `f`: RGBSDA colour model,
-/// BT.709 primaries, linear transfer, straight alpha, 1x1x1x1 texel blocks, one sample per channel.
+/// primaries UNSPECIFIED, linear transfer, straight alpha, 1x1x1x1 texel blocks, one sample per
+/// channel. Every brdfbake table is data, not colour: with BT.709 primaries loaders take it for
+/// colour (three.js' KTX2Loader reports 'srgb-linear'); UNSPECIFIED gives NoColorSpace there.
 std::vector<uint32_t> dfd_words(const TexelFormat& f) {
   const uint32_t n = f.channels, bits = 8 * f.type_size;
   const uint32_t block_size = 24 + 16 * n;  // KDF §5.5: six words, then four per sample
@@ -157,16 +180,16 @@ std::vector<uint32_t> dfd_words(const TexelFormat& f) {
       4 + block_size,          // dfdTotalSize (§3.10.1)
       0,                       // vendorId KHRONOS, descriptorType BASICFORMAT (KDF §5.1, §5.2)
       block_size << 16 | 2,    // versionNumber 2 = KDF 1.3 (KDF §5.3), descriptorBlockSize
-      1 | 1 << 8 | 1 << 16,    // colorModel RGBSDA, primaries BT709, transfer LINEAR, flags 0 (KDF §5.6-5.9)
+      1 | 0 << 8 | 1 << 16,    // colorModel RGBSDA, primaries UNSPECIFIED, transfer LINEAR, flags 0 (KDF §5.6-5.9)
       0,                       // texelBlockDimension0..3 = size - 1 = 0 (KDF §5.10)
       f.texel_bytes(), 0};     // bytesPlane0 = bytes per texel, bytesPlane1..7 = 0 (KDF §5.11)
+  const SampleRange range = sample_range(f);
   for (uint32_t i = 0; i < n; ++i) {
     const uint32_t channel_id = i < 3 ? i : 15;  // RGBSDA red, green, blue, alpha (KDF §5.12)
-    const uint32_t float_signed = 0xC0;          // KDF §5.15 qualifiers: FLOAT 0x80 | SIGNED 0x40
-    w.push_back(i * bits | (bits - 1) << 16 | (float_signed | channel_id) << 24);  // bitOffset, bitLength - 1
-    w.push_back(0);                          // samplePosition0..3 (KDF §5.13)
-    w.push_back(std::bit_cast<uint32_t>(-1.0f));  // sampleLower, sampleUpper: -1.0f and 1.0f for float
-    w.push_back(std::bit_cast<uint32_t>(1.0f));   // formats, even 16-bit ones (KDF §5.16-5.17)
+    w.push_back(i * bits | (bits - 1) << 16 | (range.qualifiers | channel_id) << 24);  // bitOffset, bitLength - 1
+    w.push_back(0);            // samplePosition0..3 (KDF §5.13)
+    w.push_back(range.lower);  // sampleLower, sampleUpper (KDF §5.16-5.17)
+    w.push_back(range.upper);
   }
   return w;
 }
@@ -197,9 +220,12 @@ std::string dfd_field(size_t k, uint32_t differ) {
 // ---------------------------------------------------------------------------------------------
 // Key/value data (§3.11).
 
-/// §5.2: "r" for 1-D, "rd" for 2-D, "rdi" for 3-D: x increases to the right, y down (row 0 is the
-/// first row in the file), z into the screen. The data are in that order whatever the value says.
-std::string orientation(const Table& t) { return std::string("rdi").substr(0, t.dimensions()); }
+/// §5.2: "r" for 1-D, "rd" for 2-D (and a 1-D table stored N x 1), "rdi" for 3-D: x increases to
+/// the right, y down (row 0 is the first row in the file), z into the screen. The value is logical
+/// only ("the first pixel in the data stream is closest to the origin" whatever it says), so flip_y
+/// keeps "rd": what changed is the data order, which brdfbake:axis.y states; "ru" would tell
+/// loaders that honour it (libktx can) to flip the rows back on upload.
+std::string orientation(const Table& t) { return std::string("rdi").substr(0, std::max(t.dimensions(), t.ktx2_2d ? 2 : 1)); }
 
 /// The entries brdfbake writes, sorted by key (§3.11: by Unicode code point, which for UTF-8 is
 /// byte order) and unique. describe() lists a table's attributes before the values it derives
@@ -234,13 +260,22 @@ std::vector<uint8_t> key_value_data(const std::vector<std::pair<std::string, std
 // ---------------------------------------------------------------------------------------------
 // Level data (§3.13): texels x fastest, then y (row 0 first), then z; channels interleaved.
 
-/// One component of `v` at the format's precision: half rounds to nearest even (Imath).
+/// One component of `v` at the format's precision: half rounds to nearest even (Imath), UNORM
+/// to the nearest k / (2^bits - 1) (stored_value).
 void put_component(std::vector<uint8_t>& out, double v, const TexelFormat& f) {
-  if (f.type_size == 2) put<uint16_t>(out, half(static_cast<float>(v)).bits());
-  else put<uint32_t>(out, std::bit_cast<uint32_t>(static_cast<float>(v)));
+  if (is_unorm(f.precision)) {
+    const auto k = static_cast<uint16_t>(std::lround(stored_value(v, f.precision) * unorm_scale(f.precision)));
+    if (f.type_size == 1) out.push_back(static_cast<uint8_t>(k));
+    else put<uint16_t>(out, k);
+  } else if (f.type_size == 2) {
+    put<uint16_t>(out, half(static_cast<float>(v)).bits());
+  } else {
+    put<uint32_t>(out, std::bit_cast<uint32_t>(static_cast<float>(v)));
+  }
 }
 
 double get_component(const uint8_t* p, const TexelFormat& f) {
+  if (is_unorm(f.precision)) return (f.type_size == 1 ? *p : get<uint16_t>(p)) / unorm_scale(f.precision);
   if (f.type_size == 4) return std::bit_cast<float>(get<uint32_t>(p));
   half h;
   h.setBits(get<uint16_t>(p));
@@ -263,8 +298,9 @@ Header layout(const Table& t, const TexelFormat& f, uint64_t dfd_length, uint64_
   h.vk_format = f.vk_format;
   h.type_size = f.type_size;
   h.width = t.width();
-  h.height = t.dimensions() > 1 ? t.height() : 0;  // §4.1: 1-D textures have height 0 and depth 0,
-  h.depth = t.dimensions() > 2 ? t.depth() : 0;    // 2-D ones depth 0
+  // §4.1: 1-D textures have height 0 and depth 0 (ktx2_1d = "2d": an N x 1 2-D one), 2-D ones depth 0
+  h.height = t.dimensions() > 1 ? t.height() : t.ktx2_2d ? 1 : 0;
+  h.depth = t.dimensions() > 2 ? t.depth() : 0;
   h.layers = 0;  // §3.5: not an array
   h.faces = 1;
   h.levels = 1;  // §3.7: one level, which also tells loaders not to generate mipmaps
@@ -328,7 +364,7 @@ class Decoder {
 
   [[noreturn]] void fail(const std::string& why) const { throw ReadError(path_ + ": " + why); }
 
-  static Precision stored_precision(const TexelFormat& f) { return f.type_size == 2 ? Precision::half : Precision::float32; }
+  static Precision stored_precision(const TexelFormat& f) { return f.precision; }
 
   /// Whether [offset, offset + length) lies inside the file.
   bool inside(uint64_t offset, uint64_t length) const { return offset <= b_.size() && length <= b_.size() - offset; }
@@ -355,8 +391,9 @@ class Decoder {
     const TexelFormat* f = nullptr;
     for (const TexelFormat& g : formats) f = g.vk_format == h_.vk_format ? &g : f;
     if (!f) {
-      fail("unsupported vkFormat " + std::to_string(h_.vk_format) +
-           " (brdfbake reads R16, R16G16, R16G16B16A16, R32, R32G32 and R32G32B32A32 _SFLOAT)");
+      std::string known;
+      for (const Ktx2Format& g : ktx2_formats()) known += (known.empty() ? "" : ", ") + g.name;
+      fail("unsupported vkFormat " + std::to_string(h_.vk_format) + " (brdfbake reads " + known + ")");
     }
     if (h_.type_size != f->type_size) fail("typeSize " + std::to_string(h_.type_size) + " for " + f->name + " (§3.3)");
     if (h_.width == 0 || (h_.height == 0 && h_.depth > 0)) {
@@ -449,13 +486,23 @@ class Decoder {
     return kv;
   }
 
+  /// Whether the brdfbake keys describe a 1-D table: an x axis and no y axis.
+  static bool described_one_d(const std::vector<std::pair<std::string, std::string>>& kv) {
+    const auto has = [&](const std::string& key) {
+      return std::any_of(kv.begin(), kv.end(), [&](const auto& e) { return e.first == key; });
+    };
+    return has("brdfbake:axis.x.size") && !has("brdfbake:axis.y.size");
+  }
+
   /// The table of the level data, described by the brdfbake keys if there are any.
   Table table(const TexelFormat& f, const std::vector<std::pair<std::string, std::string>>& kv) const {
     const auto pad = std::find_if(kv.begin(), kv.end(), [](const auto& e) { return e.first == padding_key; });
     const int n = pad == kv.end() ? f.channels : table_channels(f.channels, pad->second);
     Table t;
     t.axes.push_back({"x", "x", Mapping::linear, Grid::texel_center, static_cast<int>(h_.width)});
-    if (h_.height > 0) t.axes.push_back({"y", "y", Mapping::linear, Grid::texel_center, static_cast<int>(h_.height)});
+    // A 1-D table stored N x 1 (ktx2_1d = "2d") says so: its description has no y axis.
+    t.ktx2_2d = h_.height == 1 && h_.depth == 0 && described_one_d(kv);
+    if (h_.height > 0 && !t.ktx2_2d) t.axes.push_back({"y", "y", Mapping::linear, Grid::texel_center, static_cast<int>(h_.height)});
     if (h_.depth > 0) t.axes.push_back({"z", "z", Mapping::linear, Grid::texel_center, static_cast<int>(h_.depth)});
     const std::vector<std::string> dfd_names{"R", "G", "B", "A"};
     for (int c = 0; c < n; ++c) t.channels.push_back({dfd_names[c], ""});

@@ -42,6 +42,7 @@ Axis axis_from(const std::map<std::string, std::string>& k, const std::string& k
   pair("clamp", a.min_x, a.max_x);
   if (!get("shift").empty()) a.shift = std::strtod(get("shift").c_str(), nullptr);
   a.grid = get("grid") == "node" ? Grid::node : Grid::texel_center;
+  a.flipped = get("flipped") == "true";
   return a;
 }
 
@@ -69,7 +70,7 @@ void apply_description(Table& t, const std::vector<std::pair<std::string, std::s
   }
   if (k.count("table")) t.name = k["table"];
   if (k.count("kind")) t.kind = k["kind"];
-  if (k.count("precision")) t.storage = k["precision"] == "half" ? Precision::half : Precision::float32;
+  if (k.count("precision")) t.storage = precision_names.parse(k["precision"]).value_or(Precision::float32);
   for (const auto& [key, value] : keys) {  // the rest, in file order
     if (key.rfind(prefix, 0) != 0) continue;
     const std::string name = key.substr(std::strlen(prefix));

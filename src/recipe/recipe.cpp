@@ -155,7 +155,7 @@ class Reader {
   toml::table merged(const toml::table& t, const toml::table& c) const {
     toml::table m;
     for (const auto& [key, node] : t) {
-      if (key != "channel" && key != "formats" && key != "name" && key != "ktx2_format") m.insert(key, node);
+      if (key != "channel" && key != "formats" && key != "name" && key != "ktx2_format" && key != "ktx2_1d") m.insert(key, node);
     }
     for (const auto& [key, node] : c) {
       if (key != "channel" && key != "name") m.insert_or_assign(key, node);
@@ -245,6 +245,8 @@ class Reader {
     }
     bool auto_precision = false;
     read_ktx2_format(r, s, auto_precision, static_cast<int>(s.channels.size()));
+    read_ktx2_1d(r, s, static_cast<int>(first.size.size()));
+    for (const ChannelSource& c : s.channels) refuse_unbounded_unorm(r, s.precision, c.job, {c.channel});
     std::ostringstream entry;
     entry << toml::toml_formatter(t, toml::format_flags::none);
     s.recipe_entry = entry.str();

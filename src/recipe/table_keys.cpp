@@ -23,6 +23,7 @@ double reachable_tolerance(const KindInfo& kind) { return kind.expected_error[Le
 const KeySet& common_keys() {
   static const KeySet keys{
       "name", "kind", "size", "distribution", "masking", "roughness_axis", "grid", "precision", "formats", "ktx2_format",
+      "ktx2_1d", "flip_y",
       "method", "tolerance", "sampler", "points", "samples", "replicas", "seed", "arithmetic", "lookup_tolerance",
       "lookup_min_nov"};
   return keys;
@@ -76,6 +77,16 @@ void read_engine_layout(KeyReader& r, Job& s) {
   }
   if (s.compat_shipped && s.grid != Grid::texel_center) {
     r.fail("compat_shipped", r.key_in("compat_shipped") + " reproduces Filament's texel-centre rows: it needs grid = \"texel-center\"");
+  }
+}
+
+/// flip_y: the rows in reverse, row 0 the highest y; 2-D tables only (a 1-D table has one row,
+/// a 3-D one's slices are not rows an engine flips).
+void read_flip_y(KeyReader& r, Job& s) {
+  s.flip_y = r.boolean("flip_y").value_or(false);
+  if (r.has("flip_y") && s.kind->dimensions != 2) {
+    r.fail("flip_y", r.key_in("flip_y") + " reverses the rows of a 2-D table; kind " + std::string(s.kind->name) + " is " +
+                         std::to_string(s.kind->dimensions) + "-D");
   }
 }
 
@@ -242,7 +253,8 @@ const KeySet& known_keys() {
 /// Keys of a multi-channel table that set its shared axes and storage: table-level only.
 const KeySet& shared_keys() {
   static const KeySet keys{"size", "grid", "roughness_axis", "precision", "ior", "ior_mapping",
-                                                       "ior_clamp", "transpose", "min_mu", "compat_shipped", "ktx2_format"};
+                                                       "ior_clamp", "transpose", "min_mu", "compat_shipped", "ktx2_format",
+                           "ktx2_1d", "flip_y"};
   return keys;
 }
 
@@ -265,6 +277,21 @@ std::vector<Format> read_formats(KeyReader& r) {
   return out;
 }
 
+namespace {
+
+/// What a component of a format at precision `p` is, in words.
+std::string component_text(Precision p) {
+  switch (p) {
+    case Precision::half: return "16-bit floats";
+    case Precision::unorm16: return "16-bit unsigned normalised";
+    case Precision::unorm8: return "8-bit unsigned normalised";
+    case Precision::float32: break;
+  }
+  return "32-bit floats";
+}
+
+}  // namespace
+
 /// ktx2_format: the Vulkan format of the KTX2 file, for engines that upload only some formats
 /// (RGBA, say); components past the table's channels hold 0. It must hold every channel, agree
 /// with a precision key, and come with formats listing "ktx2".
@@ -284,10 +311,36 @@ void read_ktx2_format(KeyReader& r, TableOutput& s, bool& auto_precision, int ch
                               ", the table has " + std::to_string(channels));
   }
   if (r.has("precision") && s.precision != format.precision) {
-    r.fail("ktx2_format", key + ": its components are " + (format.precision == Precision::half ? "16" : "32") +
-                              "-bit floats, but precision = \"" + name(s.precision) + "\"");
+    r.fail("ktx2_format", key + ": its components are " + component_text(format.precision) + ", but precision = \"" +
+                              name(s.precision) + "\"");
   }
   s.precision = format.precision, auto_precision = false, s.ktx2_components = format.components;
+}
+
+constexpr EnumNames ktx2_1d_names{std::pair{false, std::string_view("1d")}, std::pair{true, std::string_view("2d")}};
+
+void read_ktx2_1d(KeyReader& r, TableOutput& s, int dimensions) {
+  if (!r.has("ktx2_1d")) return;
+  s.ktx2_2d = r.choice("ktx2_1d", ktx2_1d_names, false);
+  if (dimensions != 1) {
+    r.fail("ktx2_1d", r.key_in("ktx2_1d") + " applies only to 1-D tables (how their KTX2 is shaped); this table is " +
+                          std::to_string(dimensions) + "-D");
+  }
+  if (!std::count(s.formats.begin(), s.formats.end(), Format::ktx2)) {
+    r.fail("ktx2_1d", r.key_in("ktx2_1d") + " shapes the KTX2 file, but 'formats' does not list \"ktx2\"");
+  }
+}
+
+void refuse_unbounded_unorm(KeyReader& r, Precision precision, const Job& job, const std::vector<std::string>& channels) {
+  if (!is_unorm(precision)) return;
+  for (const std::string& c : channels) {
+    const double bound = job.kind->upper_bound(job, c);
+    if (bound <= 1) continue;
+    r.fail(r.has("precision") ? "precision" : "ktx2_format",
+           r.key_in(r.has("precision") ? "precision" : "ktx2_format") + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
+               " of kind " + std::string(job.kind->name) + " reaches " + format_number(bound) +
+               ": use precision \"half\" or \"float\" (a unorm texel is never clipped)");
+  }
 }
 
 Job read_job(KeyReader& r, bool name_the_entry) {
@@ -317,8 +370,12 @@ Job read_job(KeyReader& r, bool name_the_entry) {
   }
   s.kind->read_options(r, s);
   read_engine_layout(r, s);
+  read_flip_y(r, s);
   read_method(r, s);
   read_ktx2_format(r, s, s.auto_precision, static_cast<int>(s.kind->channels(s).size()));
+  read_ktx2_1d(r, s, dims);
+  // A combined table's sources are checked for the channel each gives (recipe.cpp).
+  if (name_the_entry) refuse_unbounded_unorm(r, s.precision, s, s.kind->channels(s));
   refuse_unread(r);
   return s;
 }

@@ -32,5 +32,11 @@ std::vector<Format> read_formats(KeyReader& keys);
 /// ktx2_format: the Vulkan format of the KTX2 file; it must hold `channels`, agree with a
 /// precision key and come with "ktx2" in formats. Sets the precision (auto_precision off).
 void read_ktx2_format(KeyReader& keys, TableOutput& out, bool& auto_precision, int channels);
+/// ktx2_1d = "1d" | "2d": a 1-D table's KTX2 as a 1-D texture or an N x 1 2-D one; only for
+/// 1-D tables (`dimensions`) with "ktx2" in formats.
+void read_ktx2_1d(KeyReader& keys, TableOutput& out, int dimensions);
+/// Refuses unorm `precision` (set by the precision or ktx2_format key) if any of `channels` of
+/// job's kind may exceed 1 (KindInfo::upper_bound): a unorm texel would clip it.
+void refuse_unbounded_unorm(KeyReader& keys, Precision precision, const Job& job, const std::vector<std::string>& channels);
 
 }  // namespace brdfbake

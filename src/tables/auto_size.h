@@ -27,8 +27,9 @@
 
 namespace brdfbake {
 
-/// The value a GPU's bilinear lookup of channel c returns at coordinates (x, y) in [0, 1]
-/// (y ignored for 1-D tables), for values rounded to `storage`.
+/// The value a GPU's bilinear lookup of channel c returns at axis coordinates (x, y) in [0, 1]
+/// (y ignored for 1-D tables), for values rounded to `storage` (unorm included: its quantum is in
+/// the lookup error size = "auto" measures). A flipped axis is sampled at t = 1 - x.
 double lookup(const Table& t, int c, double x, double y, Precision storage);
 
 /// The largest |lookup - truth| (relative above 1) over the samples of `truth` (a table of the same

@@ -18,7 +18,7 @@ double shifted_coordinate(const Axis& a, int i) {
 }  // namespace
 
 double Axis::coordinate(int i) const {
-  const double x = shifted_coordinate(*this, i);
+  const double x = shifted_coordinate(*this, flipped ? size - 1 - i : i);
   return plain() ? x : std::clamp(x, min_x, max_x);
 }
 
@@ -82,6 +82,7 @@ std::string Axis::sampling_text() const {
     }
   }
   if (min_x != 0 || max_x != 1) s += ", x clamped to [" + format_number(min_x) + ", " + format_number(max_x) + "]";
+  if (flipped) s += "; stored in reverse (flip_y): stored sample i is sample " + std::to_string(size - 1) + " - i, at t = 1 - x";
   return s;
 }
 

@@ -4,13 +4,45 @@
 #include <Imath/half.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include "brdfbake/errors.h"
+#include "brdfbake/tables/job.h"
 
 namespace brdfbake {
 
 double stored_value(double v, Precision p) {
+  if (is_unorm(p)) {
+    // Vulkan's float -> unorm conversion: round(clamp(v, 0, 1) * (2^bits - 1)) (Vulkan spec,
+    // "Conversion from Floating-Point to Normalized Fixed-Point"), ties away from zero as the
+    // data PNG has always rounded; read back as k / (2^bits - 1).
+    const double scale = unorm_scale(p);
+    return static_cast<double>(std::lround(std::clamp(v, 0.0, 1.0) * scale)) / scale;
+  }
   const float f = static_cast<float>(v);
   return p == Precision::half ? static_cast<float>(half(f)) : f;
+}
+
+std::string unorm_clamp_note(const Table& t) {
+  if (!is_unorm(t.storage)) return "";
+  size_t outside = 0;
+  double excess = 0;
+  const int n = t.channel_count();
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double v = t.values[i], beyond = std::max(v - 1, -v);
+    if (!(beyond > 0)) continue;
+    if (!(beyond <= t.error[i])) {
+      throw UserError(one_line("table '" + t.name + "': channel " + t.channels[i % n].name + " at texel (" + t.texel_label(i / n) +
+                               ") is " + format_number(v) + ", outside [0, 1] by more than its error estimate " +
+                               format_number(t.error[i], 3) + ": precision \"" + name(t.storage) +
+                               "\" cannot store it (use \"half\" or \"float\")"));
+    }
+    ++outside, excess = std::max(excess, beyond);
+  }
+  if (outside == 0) return "";
+  return std::to_string(outside) + " value" + (outside > 1 ? "s" : "") + " outside [0, 1] by at most " + format_number(excess, 3) +
+         ", each within its error estimate, stored as the nearest of 0 and 1";
 }
 
 double Table::max_error(int c) const {

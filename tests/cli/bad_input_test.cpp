@@ -104,7 +104,7 @@ std::vector<Case> cases() {
       {"tolerance with quadrature", dfg + "size = [8, 8]\nmethod = \"quadrature\"\ntolerance = 1e-6\n", bake, Class::recipe,
        "applies only to method = \"auto\""},
       {"auto size for glass", table + "kind = \"glass\"\nsize = \"auto\"\n", bake, Class::recipe, "size = \"auto\" serves"},
-      {"precision double", dfg + "size = [8, 8]\nprecision = \"double\"\n", bake, Class::recipe, "expected half or float"},
+      {"precision double", dfg + "size = [8, 8]\nprecision = \"double\"\n", bake, Class::recipe, "expected half, float, unorm16 or unorm8"},
       {"empty output dir", "[output]\ndir = \"\"\n" + dfg + "size = [8, 8]\n", bake, Class::recipe, "must not be empty"},
       {"table not an array of tables", "table = 3\n", bake, Class::recipe, "must be an array of tables"},
       {"schlick favg with an IOR", table + "kind = \"favg\"\nsize = [8]\nfresnel = \"schlick\"\nior = [1.0, 2.0]\n", bake,

@@ -417,15 +417,15 @@ TEST_F(Diff, ModelDifferencesAreNamed) {
 // bake --check reads back what the other writers wrote: the values must be the stored ones exactly.
 TEST_F(Diff, DataPngsHeadersAndIncFilesReadBackToTheirStoredValues) {
   const Table t = dfg(16, 8, Precision::half);
-  bool half_bits = false;
-  const Table header = parse_c_header(c_header(t), "dfg.h", half_bits);
-  EXPECT_TRUE(half_bits);
+  PixelType pixels = PixelType::float32;
+  const Table header = parse_c_header(c_header(t), "dfg.h", pixels);
+  EXPECT_EQ(pixels, PixelType::half);
   ASSERT_EQ(header.values.size(), t.values.size());
   EXPECT_EQ(header.channels[1].name, "B");
   EXPECT_EQ(header.axes[1].mapping_text(), t.axes[1].mapping_text());
   EXPECT_NEAR(header.max_error(0), t.max_error(0), 1e-2 * t.max_error(0)) << "the comment block's estimate";
-  const std::vector<double> inc = parse_c_include(c_include(t), "dfg.inc", half_bits);
-  EXPECT_TRUE(half_bits);
+  const std::vector<double> inc = parse_c_include(c_include(t), "dfg.inc", pixels);
+  EXPECT_EQ(pixels, PixelType::half);
   const Table png = decode_data_png(data_png(t), "dfg.png");
   ASSERT_EQ(png.channel_count(), 2);
   ASSERT_EQ(png.values.size(), t.values.size());
@@ -434,9 +434,9 @@ TEST_F(Diff, DataPngsHeadersAndIncFilesReadBackToTheirStoredValues) {
     EXPECT_EQ(inc[i], header.values[i]) << i;
     EXPECT_EQ(png.values[i], std::round(std::clamp(t.values[i], 0.0, 1.0) * 65535) / 65535) << i;
   }
-  EXPECT_EQ(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 0x3800\n", "t.inc", half_bits), (std::vector<double>{1.0, 0.5}));
-  EXPECT_THROW(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 12\n", "bad.inc", half_bits), ReadError) << "12 is not half bits";
-  EXPECT_THROW(parse_c_include("// t: 2 float\n0.5f, 0x3c00\n", "bad.inc", half_bits), ReadError) << "0x3c00 is not a float literal";
+  EXPECT_EQ(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 0x3800\n", "t.inc", pixels), (std::vector<double>{1.0, 0.5}));
+  EXPECT_THROW(parse_c_include("// t: 2 IEEE binary16 bits\n0x3c00, 12\n", "bad.inc", pixels), ReadError) << "12 is not half bits";
+  EXPECT_THROW(parse_c_include("// t: 2 float\n0.5f, 0x3c00\n", "bad.inc", pixels), ReadError) << "0x3c00 is not a float literal";
   EXPECT_THROW(decode_data_png(c_header(t), "not.png"), ReadError);
   try {
     require_comparison(PathDiff{}, "golden");

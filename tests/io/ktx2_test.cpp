@@ -59,23 +59,30 @@ std::vector<std::pair<std::string, std::string>> entries(const Bytes& b) {
   return kv;
 }
 
-// The spec's per-format facts (shared/docs/ktx2.md §3), stated here independently of the writer.
+// The spec's per-format facts (shared/docs/ktx2.md §3, KDF §5.15-5.17), stated here
+// independently of the writer: per precision the vkFormats of 1, 2 and 4 components, the bytes of
+// a component, the channelType qualifiers and the sample range.
 struct FormatFacts {
   uint32_t vk_format, type_size, texel_bytes, dfd_total;
   std::vector<uint32_t> sample_words;  // bitOffset | bitLength << 16 | channelType << 24
+  uint32_t lower, upper;
 };
 FormatFacts facts(const Sample& s) {
-  const bool h = s.storage == Precision::half;
-  switch (s.channels) {
-    case 1: return {h ? 76u : 100u, h ? 2u : 4u, h ? 2u : 4u, 44, {h ? 0xC00F0000u : 0xC01F0000u}};
-    case 2:
-      return {h ? 83u : 103u, h ? 2u : 4u, h ? 4u : 8u, 60,
-              {h ? 0xC00F0000u : 0xC01F0000u, h ? 0xC10F0010u : 0xC11F0020u}};
-    default:
-      return {h ? 97u : 109u, h ? 2u : 4u, h ? 8u : 16u, 92,
-              {h ? 0xC00F0000u : 0xC01F0000u, h ? 0xC10F0010u : 0xC11F0020u, h ? 0xC20F0020u : 0xC21F0040u,
-               h ? 0xCF0F0030u : 0xCF1F0060u}};
-  }
+  struct PerPrecision {
+    Precision p;
+    uint32_t vk[3], bytes, qualifiers, lower, upper;
+  };
+  static const PerPrecision known[] = {
+      {Precision::half, {76, 83, 97}, 2, 0xC0, 0xBF800000, 0x3F800000},     // SFLOAT: -1.0f, 1.0f
+      {Precision::float32, {100, 103, 109}, 4, 0xC0, 0xBF800000, 0x3F800000},
+      {Precision::unorm16, {70, 77, 91}, 2, 0x00, 0, 65535},                 // UNORM: 0, 2^16 - 1
+      {Precision::unorm8, {9, 16, 37}, 1, 0x00, 0, 255}};
+  const PerPrecision& k = *std::find_if(std::begin(known), std::end(known), [&](const auto& e) { return e.p == s.storage; });
+  const uint32_t components = s.channels == 3 ? 4 : s.channels, bits = 8 * k.bytes;
+  const uint32_t channel_id[4] = {0, 1, 2, 15};  // RGBSDA R, G, B, A
+  FormatFacts f{k.vk[components == 4 ? 2 : components - 1], k.bytes, k.bytes * components, 28 + 16 * components, {}, k.lower, k.upper};
+  for (uint32_t i = 0; i < components; ++i) f.sample_words.push_back(i * bits | (bits - 1) << 16 | (k.qualifiers | channel_id[i]) << 24);
+  return f;
 }
 
 TEST(Ktx2, HeaderAndLevelIndexFollowTheSpec) {
@@ -118,8 +125,9 @@ TEST(Ktx2, DataFormatDescriptorIsTheSpecsForEachFormat) {
     SCOPED_TRACE(s.name());
     const Bytes b = encode_ktx2(sample_table(s));
     const FormatFacts f = facts(s);
-    std::vector<uint32_t> want{f.dfd_total, 0, (f.dfd_total - 4) << 16 | 2, 0x00010101, 0, f.texel_bytes, 0};
-    for (uint32_t w : f.sample_words) want.insert(want.end(), {w, 0, 0xBF800000, 0x3F800000});
+    // colorModel RGBSDA, colorPrimaries UNSPECIFIED (data, not colour), transfer LINEAR, flags 0
+    std::vector<uint32_t> want{f.dfd_total, 0, (f.dfd_total - 4) << 16 | 2, 0x00010001, 0, f.texel_bytes, 0};
+    for (uint32_t w : f.sample_words) want.insert(want.end(), {w, 0, f.lower, f.upper});
     std::vector<uint32_t> got;
     for (size_t k = 0; k < want.size(); ++k) got.push_back(u32(b, 104 + 4 * k));
     EXPECT_EQ(got, want);
@@ -204,6 +212,55 @@ TEST(Ktx2, ReadsBackTheTable) {
   }
 }
 
+TEST(Ktx2, UnormComponentsAreTheNearestIntegersOfTheScale) {
+  const std::vector<double> values{0, 1, 0.5, 1.0 / 3, 0.99999};
+  for (Precision p : {Precision::unorm16, Precision::unorm8}) {
+    SCOPED_TRACE(name(p));
+    Table t = sample_table({1, p, 1});
+    t.values = values;
+    const Bytes b = encode_ktx2(t);
+    // round(v * (2^bits - 1)): 0.5 * 65535 = 32767.5 rounds away from zero, 0.99999 * 255 = 254.997 to 255.
+    const std::vector<uint32_t> want = p == Precision::unorm16 ? std::vector<uint32_t>{0, 65535, 32768, 21845, 65534}
+                                                               : std::vector<uint32_t>{0, 255, 128, 85, 255};
+    const size_t bytes = p == Precision::unorm16 ? 2 : 1, data = u64(b, level_offset);
+    for (size_t i = 0; i < want.size(); ++i) {
+      const uint32_t got = bytes == 2 ? uint32_t(b[data + 2 * i] | b[data + 2 * i + 1] << 8) : uint32_t(b[data + i]);
+      EXPECT_EQ(got, want[i]) << "value " << i;
+    }
+    const Table r = decode_ktx2(b, "t.ktx2");
+    EXPECT_EQ(r.storage, p);
+    for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(r.values[i], want[i] / (p == Precision::unorm16 ? 65535.0 : 255.0));
+  }
+}
+
+// ktx2_1d = "2d": WebGL has no 1-D textures, and three.js returns height 0 for a 1-D KTX2.
+TEST(Ktx2, OneDimensionalTablesCanBeStoredNByOne) {
+  for (bool two_d : {false, true}) {
+    SCOPED_TRACE(two_d ? "N x 1" : "1-D");
+    Table t = sample_table({2, Precision::half, 1});
+    t.ktx2_2d = two_d;
+    const Bytes b = encode_ktx2(t);
+    EXPECT_EQ(u32(b, pixel_width), 5u);
+    EXPECT_EQ(u32(b, pixel_height), two_d ? 1u : 0u);
+    EXPECT_EQ(u32(b, pixel_depth), 0u);
+    const auto kv = entries(b);
+    const auto orientation = std::find_if(kv.begin(), kv.end(), [](const auto& e) { return e.first == "KTXorientation"; });
+    ASSERT_NE(orientation, kv.end());
+    EXPECT_EQ(orientation->second, std::string(two_d ? "rd" : "r") + '\0') << "§5.2: 2-D orientations have two letters";
+    const Table r = decode_ktx2(b, "t.ktx2");
+    EXPECT_EQ(r.dimensions(), 1) << "the description says 1-D: the N x 1 texture reads back as the 1-D table";
+    EXPECT_EQ(r.ktx2_2d, two_d);
+    EXPECT_EQ(r.values, t.values);
+    EXPECT_EQ(encode_ktx2(r), b);
+  }
+  // Without brdfbake's description an N x 1 texture is what it says: 2-D, one row.
+  Table t = sample_table({1, Precision::float32, 1});
+  t.ktx2_2d = true;
+  Bytes b = encode_ktx2(t);
+  set32(b, kvd_offset, 0), set32(b, kvd_length, 0);
+  EXPECT_EQ(decode_ktx2(b, "foreign.ktx2").dimensions(), 2);
+}
+
 // The recipe's ktx2_format: more components than channels, the extra ones 0 and named as padding.
 TEST(Ktx2, ComponentsBeyondTheChannelsArePaddingNamedAndZero) {
   struct Case {
@@ -284,7 +341,7 @@ TEST(Ktx2, RejectsBadFilesWithOneLineNamingTheFileAndTheProblem) {
       {"cut in the header", [](Bytes& b) { b.resize(50); }, "truncated: 50 bytes"},
       {"cut in the level data", [](Bytes& b) { b.pop_back(); }, "level 0 runs past the end of the file"},
       {"identifier", [](Bytes& b) { b[5] = '1'; }, "no KTX 2.0 identifier"},
-      {"RGBA8", [](Bytes& b) { set32(b, vk_format, 37); }, "unsupported vkFormat 37"},
+      {"RGBA8 SNORM", [](Bytes& b) { set32(b, vk_format, 38); }, "unsupported vkFormat 38"},
       {"RGB16F", [](Bytes& b) { set32(b, vk_format, 90); }, "unsupported vkFormat 90"},
       {"typeSize", [](Bytes& b) { set32(b, type_size, 4); }, "typeSize 4 for VK_FORMAT_R16G16_SFLOAT"},
       {"width 0", [](Bytes& b) { set32(b, pixel_width, 0); }, "pixel size 0x3x0 is not a 1-D, 2-D or 3-D texture"},

@@ -2,7 +2,7 @@
 # KTX2 tests (owned by the KTX2 work), all named ktx2.*:
 #   ktx2.<Suite>.<Test>  GoogleTest (tests/io/ktx2_test.cpp): structure, round trip, bad files
 #   ktx2.npm_ci          fixture: installs ktx-parse (package-lock.json) in a copy under the build tree
-#   ktx2.samples         fixture: ktx2_samples writes the 20 sample files and expected.json
+#   ktx2.samples         fixture: ktx2_samples writes the 41 sample files (the ue4 preset's among them) and expected.json
 #   ktx2.ktx_parse       node reads them back with ktx-parse (check_ktx2.mjs)
 
 add_executable(ktx2_test ${PROJECT_SOURCE_DIR}/tests/io/ktx2_test.cpp)
@@ -12,6 +12,7 @@ gtest_discover_tests(ktx2_test TEST_PREFIX "ktx2." DISCOVERY_TIMEOUT 60)
 
 add_executable(ktx2_samples ktx2_samples.cpp)
 target_link_libraries(ktx2_samples PRIVATE brdfbake_core nlohmann_json::nlohmann_json)
+target_compile_definitions(ktx2_samples PRIVATE BRDFBAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the ue4 preset
 
 # node resolves ktx-parse from the script's own folder, so the script and the package files are
 # copied together; node_modules is created there, never in the source tree.

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Reads the KTX2 files ktx2_samples wrote with ktx-parse 2.0.0, an independent reader, and checks
 // each against expected.json and against the KTX 2.0 facts below (shared/docs/ktx2.md): format,
-// sizes, level index, every DFD field and sample, the key/value entries, the level data as floats,
-// and that write(read(file), {keepWriter: true}) gives the file back byte for byte.
+// sizes, level index, every DFD field and sample, the key/value entries, the level data as numbers,
+// and that write(read(file), {keepWriter: true}) gives the file back byte for byte. The ue4
+// preset's PreIntegratedGF.ktx2 must be VK_FORMAT_R16G16_UNORM (77), as UE4 stores it.
 // Usage: node check_ktx2.mjs DIR
 import { read, write } from 'ktx-parse';
 import { readFileSync } from 'node:fs';
@@ -10,11 +11,23 @@ import { join } from 'node:path';
 import { isDeepStrictEqual } from 'node:util';
 
 // vkFormat by precision and stored channel count (§3.2; 3-channel tables are padded to 4).
-const VK_FORMAT = { half: { 1: 76, 2: 83, 4: 97 }, float: { 1: 100, 2: 103, 4: 109 } };
+const VK_FORMAT = {
+  half: { 1: 76, 2: 83, 4: 97 }, float: { 1: 100, 2: 103, 4: 109 },
+  unorm16: { 1: 70, 2: 77, 4: 91 }, unorm8: { 1: 9, 2: 16, 4: 37 },
+};
+const TYPE_SIZE = { half: 2, float: 4, unorm16: 2, unorm8: 1 };
 const CHANNEL_ID = [0, 1, 2, 15]; // KDF RGBSDA: R, G, B, A
-const FLOAT_SIGNED = 0xc0; // KDF qualifiers FLOAT | SIGNED
 const MINUS_ONE = -1082130432; // -1.0f (0xBF800000) as ktx-parse reads it for signed channels (Int32)
 const PLUS_ONE = 1065353216; // 1.0f (0x3F800000)
+// KDF §5.15-5.17 per precision: channelType qualifiers (FLOAT | SIGNED for the floats, none for
+// UNORM) and sampleLower/Upper (-1.0f, 1.0f; UNORM: 0 and 2^bits - 1, the integers of 0.0 and 1.0).
+const SAMPLE = {
+  half: { qualifiers: 0xc0, lower: MINUS_ONE, upper: PLUS_ONE },
+  float: { qualifiers: 0xc0, lower: MINUS_ONE, upper: PLUS_ONE },
+  unorm16: { qualifiers: 0, lower: 0, upper: 65535 },
+  unorm8: { qualifiers: 0, lower: 0, upper: 255 },
+};
+const UE4_FILE = 'PreIntegratedGF.ktx2';
 
 /// IEEE 754 binary16 to a number (Node 20 has no Float16Array).
 function fromHalf(bits) {
@@ -34,12 +47,14 @@ function check(sample, bytes, version) {
   };
   const c = read(bytes);
   const stored = sample.components; // the channels, 3 padded to 4, or as the recipe's ktx2_format says
-  const typeSize = sample.precision === 'half' ? 2 : 4;
+  const typeSize = TYPE_SIZE[sample.precision];
   const texelBytes = stored * typeSize;
-  const [width, height = 0, depth = 0] = sample.size;
+  const oneByOne = sample.size.length === 1 && sample.ktx2_1d === '2d'; // ktx2_1d = "2d": N x 1
+  const [width, height = oneByOne ? 1 : 0, depth = 0] = sample.size;
   const texels = sample.size.reduce((a, b) => a * b, 1);
 
   expect('vkFormat', c.vkFormat, VK_FORMAT[sample.precision][stored]);
+  if (sample.file === UE4_FILE) expect('ue4 vkFormat (VK_FORMAT_R16G16_UNORM, UE4\'s G16R16)', c.vkFormat, 77);
   expect('typeSize', c.typeSize, typeSize);
   expect('pixelWidth, pixelHeight, pixelDepth', [c.pixelWidth, c.pixelHeight, c.pixelDepth], [width, height, depth]);
   expect('layerCount, faceCount, levelCount', [c.layerCount, c.faceCount, c.levelCount], [0, 1, 1]);
@@ -54,7 +69,7 @@ function check(sample, bytes, version) {
   const d = c.dataFormatDescriptor[0];
   expect('DFD vendorId, descriptorType, versionNumber', [d.vendorId, d.descriptorType, d.versionNumber], [0, 0, 2]);
   expect('DFD colorModel (RGBSDA)', d.colorModel, 1);
-  expect('DFD colorPrimaries (BT709)', d.colorPrimaries, 1);
+  expect('DFD colorPrimaries (UNSPECIFIED: data, not colour)', d.colorPrimaries, 0);
   expect('DFD transferFunction (LINEAR)', d.transferFunction, 1);
   expect('DFD flags', d.flags, 0);
   expect('DFD texelBlockDimension', d.texelBlockDimension, [0, 0, 0, 0]);
@@ -62,8 +77,8 @@ function check(sample, bytes, version) {
   expect('DFD sample count', d.samples.length, stored);
   d.samples.forEach((s, i) => {
     expect(`DFD sample ${i}`, s, {
-      bitOffset: i * 8 * typeSize, bitLength: 8 * typeSize - 1, channelType: FLOAT_SIGNED | CHANNEL_ID[i],
-      samplePosition: [0, 0, 0, 0], sampleLower: MINUS_ONE, sampleUpper: PLUS_ONE,
+      bitOffset: i * 8 * typeSize, bitLength: 8 * typeSize - 1, channelType: SAMPLE[sample.precision].qualifiers | CHANNEL_ID[i],
+      samplePosition: [0, 0, 0, 0], sampleLower: SAMPLE[sample.precision].lower, sampleUpper: SAMPLE[sample.precision].upper,
     });
   });
   const raw = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
@@ -71,7 +86,7 @@ function check(sample, bytes, version) {
 
   const keys = Object.keys(c.keyValue);
   expect('key order', keys, [...keys].sort());
-  const want = { KTXorientation: 'rdi'.slice(0, sample.size.length), KTXwriter: `brdfbake ${version}`, ...sample.description };
+  const want = { KTXorientation: 'rdi'.slice(0, oneByOne ? 2 : sample.size.length), KTXwriter: `brdfbake ${version}`, ...sample.description };
   const got = {};
   for (const key of keys) {
     const v = c.keyValue[key];
@@ -93,7 +108,10 @@ function check(sample, bytes, version) {
   for (let i = 0; i < texels && level.byteLength === texels * texelBytes; ++i) {
     for (let ch = 0; ch < stored; ++ch) {
       const at = i * texelBytes + ch * typeSize;
-      const value = typeSize === 2 ? fromHalf(view.getUint16(at, true)) : view.getFloat32(at, true);
+      const value = {
+        half: () => fromHalf(view.getUint16(at, true)), float: () => view.getFloat32(at, true),
+        unorm16: () => view.getUint16(at, true) / 65535, unorm8: () => view.getUint8(at) / 255,
+      }[sample.precision]();
       const table = ch < sample.channels ? sample.values[i * sample.channels + ch] : 0;
       if (value !== table && wrong++ < 5) problems.push(`texel ${i} channel ${ch}: got ${value}, want ${table}`);
     }
@@ -127,4 +145,6 @@ for (const sample of expected.samples) {
   failed += problems.length ? 1 : 0;
 }
 console.log(`${expected.samples.length - failed} of ${expected.samples.length} files read back as written by ktx-parse`);
-process.exit(failed || expected.samples.length !== 20 ? 1 : 0);
+const ue4 = expected.samples.some((s) => s.file === UE4_FILE);
+if (!ue4) console.log(`FAIL no ${UE4_FILE} among the samples`);
+process.exit(failed || expected.samples.length !== 41 || !ue4 ? 1 : 0);

@@ -29,15 +29,15 @@ struct DiffTolerance {
 
 /// How a file really stores its values, read from its pixels (EXR channel types, the KTX2
 /// vkFormat, a 16-bit PNG), never from its attributes.
-enum class PixelType { unorm16, half, float32 };
+enum class PixelType { unorm8, unorm16, half, float32 };
 
-/// "16-bit unsigned normalised", "half", "float".
+/// "8-bit unsigned normalised", "16-bit unsigned normalised", "half", "float".
 std::string name(PixelType p);
 /// The pixel type a writer uses for storage precision `p`.
 PixelType pixel_type(Precision p);
-/// Of two pixel types, the one that rounds more coarsely (unorm16 counts as coarser than half).
+/// Of two pixel types, the one that rounds more coarsely (unorm8, then unorm16, count as coarser than half).
 PixelType coarser(PixelType a, PixelType b);
-/// One unit in the last place of `p` at magnitude |v| (for unorm16: 1 / 65535), the most two
+/// One unit in the last place of `p` at magnitude |v| (for unorm16: 1 / 65535, unorm8: 1 / 255), the most two
 /// roundings of nearby values to `p` (half a unit each) can move them apart.
 double storage_unit(PixelType p, double v);
 
@@ -108,7 +108,7 @@ void write_diff_heatmap(const TableDiff& d, const std::string& path);
 
 /// ULP distance between a and b in `p` (half or float), monotone across zero.
 int64_t ulp_distance(double a, double b, Precision p);
-/// The same in pixel type `p` (unorm16: steps of 1 / 65535).
+/// The same in pixel type `p` (unorm16: steps of 1 / 65535, unorm8: of 1 / 255).
 int64_t ulp_distance(double a, double b, PixelType p);
 
 }  // namespace brdfbake

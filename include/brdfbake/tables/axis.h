@@ -34,16 +34,22 @@ struct Axis {
   /// (Blender Cycles clamps mu >= 1e-4 and its IOR coordinate to [1e-4, 0.99]).
   double shift = 0;
   double min_x = 0, max_x = 1;
+  /// The file stores the axis in reverse: stored sample i is the plain grid's sample size-1-i, so
+  /// with flip_y = true row 0 holds the highest roughness. The texture coordinate t (0 at the first
+  /// stored texel, 1 at the last) relates to the axis coordinate x by t = flipped ? 1 - x : x.
+  bool flipped = false;
 
-  /// The coordinate x of sample i, in [0, 1].
+  /// The coordinate x of stored sample i, in [0, 1].
   double coordinate(int i) const;
-  /// The physical parameter at sample i.
+  /// The physical parameter at stored sample i.
   double parameter_at(int i) const;
+  /// The texture coordinate t of axis coordinate x (and back: the map is its own inverse).
+  double texture_coordinate(double x) const { return flipped ? 1 - x : x; }
   /// The physical parameter at coordinate x.
   double parameter_of(double x) const;
   /// The mapping written out, e.g. "alpha = r^2" or "mu = NoV".
   std::string mapping_text() const;
-  /// The sampling written out, e.g. "texel centres (i + 0.5) / 128", with any shift and clamp.
+  /// The sampling written out, e.g. "texel centres (i + 0.5) / 128", with any shift, clamp and flip.
   std::string sampling_text() const;
   /// True if the axis samples the plain grid: no shift, no clamp.
   bool plain() const { return shift == 0 && min_x == 0 && max_x == 1; }

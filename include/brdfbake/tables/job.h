@@ -20,7 +20,9 @@ namespace brdfbake {
 struct KindInfo;  // tables/kind.h: what a table kind is
 
 inline constexpr EnumNames precision_names{std::pair{Precision::half, std::string_view("half")},
-                                           std::pair{Precision::float32, std::string_view("float")}};
+                                           std::pair{Precision::float32, std::string_view("float")},
+                                           std::pair{Precision::unorm16, std::string_view("unorm16")},
+                                           std::pair{Precision::unorm8, std::string_view("unorm8")}};
 
 /// The visibility (masking) term of a sheen table.
 enum class SheenVisibility {
@@ -107,6 +109,7 @@ struct TableOutput {
   std::vector<Format> formats = {Format::exr};
   int ktx2_components = 0;   ///< ktx2_format's components per texel (1, 2, 4); 0: by the channels
   std::string recipe_entry;  ///< the entry as written in the recipe, for provenance
+  bool ktx2_2d = false;      ///< ktx2_1d = "2d": a 1-D table's KTX2 is N x 1 (Table::ktx2_2d)
 
   friend bool operator==(const TableOutput&, const TableOutput&) = default;
 };
@@ -121,6 +124,7 @@ struct Job : TableOutput {
   Mapping roughness = Mapping::squared;  ///< perceptual r (alpha = r^2) or alpha
   Grid grid = Grid::texel_center;
   bool transposed = false;  ///< x = roughness, y = mu (Blender Cycles' order) instead of x = mu, y = roughness
+  bool flip_y = false;      ///< the rows stored in reverse: row 0 holds the highest y (Axis::flipped)
   double min_mu = 0;        ///< the mu coordinate is clamped to >= min_mu (Cycles: 1e-4)
   bool compat_shipped = false;  ///< Filament's shipped rows: r = min((j + 1.5) / N, 1), one texel rougher
   /// The IOR axis of favg (dielectric), glass and glass_eavg: range and mapping (its size is the
@@ -154,9 +158,18 @@ struct Job : TableOutput {
   /// The quadrature level to use (the production level unless one is set).
   Level level() const { return quadrature_level.value_or(production_level); }
 
-  /// The tolerance method = auto must meet: as given, else 1e-5 for half and 1e-7 for float.
+  /// The tolerance method = auto must meet: as given, else by the storage's resolution: 1e-5
+  /// for half, 1e-7 for float, and a tenth of half a unit or less for unorm (1e-6 for unorm16's
+  /// 7.6e-6, 1e-4 for unorm8's 2e-3), so that rounding dominates the stated error bound.
   double effective_tolerance() const {
-    return tolerance > 0 ? tolerance : precision == Precision::half ? 1e-5 : 1e-7;
+    if (tolerance > 0) return tolerance;
+    switch (precision) {
+      case Precision::half: return 1e-5;
+      case Precision::unorm16: return 1e-6;
+      case Precision::unorm8: return 1e-4;
+      case Precision::float32: break;
+    }
+    return 1e-7;
   }
 
   friend bool operator==(const Job&, const Job&) = default;

@@ -12,10 +12,21 @@
 namespace brdfbake {
 
 /// Storage precision of a table's values in files.
-enum class Precision { half, float32 };
+enum class Precision {
+  half,     ///< IEEE binary16
+  float32,  ///< IEEE binary32
+  unorm16,  ///< 16-bit unsigned normalised: k / 65535 (UE4's G16R16 PreIntegratedGF)
+  unorm8,   ///< 8-bit unsigned normalised: k / 255 (low-end targets' R8G8)
+};
+
+/// Whether `p` stores k / (2^bits - 1) for integers k: values in [0, 1] only.
+inline bool is_unorm(Precision p) { return p == Precision::unorm16 || p == Precision::unorm8; }
+/// The largest integer of a unorm precision (65535, 255); 0 for the float ones.
+inline double unorm_scale(Precision p) { return p == Precision::unorm16 ? 65535 : p == Precision::unorm8 ? 255 : 0; }
 
 /// `v` as a file stores it at precision `p`: rounded to the nearest float, or to the nearest half
-/// (through float, as the writers convert), and back.
+/// (through float, as the writers convert), or to the nearest k / 65535 or k / 255 (v clamped to
+/// [0, 1] first: unorm_clamp_note says which values that moves), and back.
 double stored_value(double v, Precision p);
 
 /// One channel of a table, in the order a shader reads them (.r, .g, ...).
@@ -44,6 +55,9 @@ struct Table {
   /// KTX2 components per texel (1, 2 or 4; the ones past the channels hold 0); 0: the channels,
   /// 3 padded to 4 (the recipe's ktx2_format)
   int ktx2_components = 0;
+  /// A 1-D table's KTX2 is an N x 1 2-D texture (pixelHeight 1; ktx2_1d = "2d": WebGL has no
+  /// 1-D textures) instead of a 1-D one (pixelHeight 0).
+  bool ktx2_2d = false;
 
   int width() const { return axes.empty() ? 0 : axes[0].size; }
   int height() const { return axes.size() > 1 ? axes[1].size : 1; }
@@ -66,6 +80,12 @@ struct Table {
   /// Texel number `texel` (values[texel * channels]) as its coordinates "x[, y[, z]]".
   std::string texel_label(size_t texel) const;
 };
+
+/// unorm storage holds [0, 1]. A value outside it by no more than its error estimate (integration
+/// noise about a bound of 0 or 1) is stored as 0 or 1: the note says how many and the largest
+/// excess ("" if none, or if `t` is not stored as unorm). A value outside it by more is refused:
+/// UserError naming the table, the channel, the texel and the precision.
+std::string unorm_clamp_note(const Table& t);
 
 /// A table of the given shape filled with zeros.
 Table make_table(std::string name, std::string kind, std::vector<Axis> axes,

@@ -66,6 +66,8 @@ add_library(brdfbake_core
   src/io/c_header.cpp
   src/io/preview.cpp
   src/io/data_png.cpp
+  src/io/shader_code.cpp
+  src/io/shader_apply.cpp
   src/io/reader.cpp
   src/platform/input_file.cpp
   src/io/sha256.cpp

@@ -15,6 +15,7 @@
 #include "io/c_header.h"
 #include "io/data_png.h"
 #include "io/description.h"
+#include "io/shader_code.h"
 #include "platform/input_file.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
@@ -265,9 +266,20 @@ size_t first_difference(const std::string& a, const std::string& b) {
   return static_cast<size_t>(std::mismatch(a.begin(), a.begin() + std::min(a.size(), b.size()), b.begin()).first - a.begin());
 }
 
+/// The golden bytes of `path` against `made`, the bake's (`what`: "preview", "shader code").
+TableDiff same_bytes(const Table& t, const std::string& path, const std::string& made, const std::string& what) {
+  const std::string golden = read_input(path, max_table_bytes, "the golden file");
+  TableDiff d;
+  d.shape = t;
+  if (golden != made) {
+    d.mismatches.push_back(what + " bytes: golden " + std::to_string(golden.size()) + ", new " + std::to_string(made.size()) +
+                           ", first difference at byte " + std::to_string(first_difference(golden, made)));
+  }
+  return d;
+}
+
 /// A preview is a picture, not data: the bytes must be the same.
 TableDiff check_preview(const Table& t, const std::string& path, const PreviewOptions& preview) {
-  const std::string golden = read_input(path, max_table_bytes, "the golden file");
   std::string drawn;
   try {
     drawn = preview_png(t, preview);
@@ -276,13 +288,7 @@ TableDiff check_preview(const Table& t, const std::string& path, const PreviewOp
   } catch (const std::runtime_error& e) {
     throw OutputError("table '" + t.name + "': cannot draw its preview: " + e.what());
   }
-  TableDiff d;
-  d.shape = t;
-  if (golden != drawn) {
-    d.mismatches.push_back("preview bytes: golden " + std::to_string(golden.size()) + ", new " + std::to_string(drawn.size()) +
-                           ", first difference at byte " + std::to_string(first_difference(golden, drawn)));
-  }
-  return d;
+  return same_bytes(t, path, drawn, "preview");
 }
 
 /// Golden file `path` of format `f` against the bake's rendition of `t` in that format.
@@ -293,6 +299,10 @@ TableDiff check_format(Format f, const Table& t, const std::string& path, const 
     case Format::png16: return check_data_png(t, path, tol);
     case Format::header: return check_header(t, path, tol);
     case Format::inc: return check_include(t, path, tol);
+    // Generated code is text a shader compiles: the bytes must be the same (the version line too:
+    // another version may write other code).
+    case Format::glsl: return same_bytes(t, path, shader_code(t, ShaderDialect::glsl), "shader code");
+    case Format::hlsl: return same_bytes(t, path, shader_code(t, ShaderDialect::hlsl), "shader code");
     case Format::png: break;
   }
   return check_preview(t, path, preview);

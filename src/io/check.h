@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `bake --check DIR`: every file a recipe's table would be written as, compared with DIR's copy.
 // EXR and KTX2 by value; data PNGs (png16) read back and compared by value; C headers (.h) and
-// .inc files by their numbers parsed back; previews (png) byte for byte. Nothing is written.
+// .inc files by their numbers parsed back; previews (png) and shader code (glsl, hlsl) byte for
+// byte. Nothing is written.
 #pragma once
 
 #include <string>

@@ -9,6 +9,7 @@
 #include "io/data_png.h"
 #include "io/exr.h"
 #include "io/ktx2.h"
+#include "io/shader_code.h"
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake {
@@ -36,6 +37,8 @@ std::vector<std::string> write_table_into(const Table& t, const TableOutput& spe
       case Format::inc: write_text_file(path, c_include(t)); break;
       case Format::png: write_preview(t, path, preview); break;
       case Format::png16: write_data_png(t, path); break;
+      case Format::glsl: write_text_file(path, shader_code(t, ShaderDialect::glsl)); break;
+      case Format::hlsl: write_text_file(path, shader_code(t, ShaderDialect::hlsl)); break;
     }
     written.push_back(path);
   }

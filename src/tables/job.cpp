@@ -48,6 +48,8 @@ std::string extension(Format f) {
     case Format::inc: return ".inc";
     case Format::png: return ".preview.png";
     case Format::png16: return ".png";
+    case Format::glsl: return ".glsl";
+    case Format::hlsl: return ".hlsl";
   }
   return "";
 }

@@ -91,6 +91,8 @@ enum class Format {
   inc,     ///< just the comma-separated values, the include form engines paste (Filament's .inc)
   png,     ///< a colour-managed preview for people, NAME.preview.png (io/preview.h); not data
   png16,   ///< the table as data: NAME.png, 16-bit linear RGB, untagged (io/data_png.h; glTF-Sample-Viewer)
+  glsl,    ///< NAME.glsl: GLSL functions that look the table up and apply it (io/shader_code.h)
+  hlsl,    ///< NAME.hlsl: the same in HLSL (io/shader_code.h)
 };
 inline constexpr EnumNames format_names{
     std::pair{Format::exr, std::string_view("exr")},
@@ -98,7 +100,9 @@ inline constexpr EnumNames format_names{
     std::pair{Format::header, std::string_view("header")},
     std::pair{Format::inc, std::string_view("inc")},
     std::pair{Format::png, std::string_view("png")},
-    std::pair{Format::png16, std::string_view("png16")}};
+    std::pair{Format::png16, std::string_view("png16")},
+    std::pair{Format::glsl, std::string_view("glsl")},
+    std::pair{Format::hlsl, std::string_view("hlsl")}};
 
 /// What every written table carries beyond its values: its file stem, storage and provenance.
 struct TableOutput {

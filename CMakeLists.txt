@@ -114,7 +114,8 @@ endif()
 
 # cmake --install: the tool, the library and its public headers, the configs (recipes, presets,
 # the OCIO config) and a CMake package: find_package(brdfbake) gives brdfbake::brdfbake,
-# brdfbake::cli and brdfbake_add_tables() (cmake/BrdfbakeTables.cmake).
+# brdfbake::cli and brdfbake_add_tables() (cmake/BrdfbakeTables.cmake). The tool and the library
+# are two export sets: a project that only bakes loads the tool's, which needs no dependency.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(BRDFBAKE_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/brdfbake)
@@ -122,7 +123,8 @@ set(BRDFBAKE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/brdfbake)
 set_target_properties(brdfbake_core PROPERTIES EXPORT_NAME brdfbake)
 set_target_properties(brdfbake PROPERTIES EXPORT_NAME cli)
 target_include_directories(brdfbake_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-install(TARGETS brdfbake_core brdfbake EXPORT brdfbakeTargets)
+install(TARGETS brdfbake_core EXPORT brdfbakeTargets)
+install(TARGETS brdfbake EXPORT brdfbakeCliTargets)
 install(DIRECTORY include/brdfbake DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brdfbake)
 install(DIRECTORY configs/ DESTINATION ${BRDFBAKE_INSTALL_DATADIR})
@@ -131,6 +133,7 @@ install(DIRECTORY configs/ DESTINATION ${BRDFBAKE_INSTALL_DATADIR})
 install(FILES scripts/chart.py DESTINATION ${BRDFBAKE_INSTALL_DATADIR}/scripts)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT brdfbakeTargets NAMESPACE brdfbake:: DESTINATION ${BRDFBAKE_INSTALL_CMAKEDIR})
+install(EXPORT brdfbakeCliTargets NAMESPACE brdfbake:: DESTINATION ${BRDFBAKE_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/brdfbakeConfig.cmake.in ${PROJECT_BINARY_DIR}/brdfbakeConfig.cmake
   INSTALL_DESTINATION ${BRDFBAKE_INSTALL_CMAKEDIR} PATH_VARS BRDFBAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/brdfbakeConfigVersion.cmake COMPATIBILITY SameMinorVersion)

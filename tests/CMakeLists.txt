@@ -58,7 +58,8 @@ add_custom_target(generated_headers DEPENDS ${header_dir}/dfg_half.h ${header_di
 brdfbake_test(c_header_test io/c_header_test.cpp)
 add_dependencies(c_header_test generated_headers)
 target_include_directories(c_header_test PRIVATE ${header_dir})
-target_compile_definitions(c_header_test PRIVATE BRDFBAKE_GENERATED="${header_dir}")
+# The header tests compile generated headers with this compiler at several standards.
+target_compile_definitions(c_header_test PRIVATE BRDFBAKE_GENERATED="${header_dir}" BRDFBAKE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(c_header_test PRIVATE PkgConfig::OPENEXR)
 add_subdirectory(install)
 

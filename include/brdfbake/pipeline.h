@@ -53,6 +53,9 @@ struct PipelineOptions {
   int threads = 0;                        ///< worker threads; 0: all cores
   std::string preset;                     ///< the manifest names the recipe as this preset
   bool installed_recipe = false;          ///< the manifest names the recipe as the installed default
+  /// With `check`: after comparing, write every file of the selected tables into the golden
+  /// directory (created if missing) as a bake would, renamed into place together; no manifest.
+  bool update = false;
   PipelineObserver observer;
 };
 
@@ -63,14 +66,23 @@ struct BakedTable {
   std::vector<std::string> files;  ///< the files written, in the order of its formats (none for a check)
 };
 
+/// One golden file of a check with `update`, and what the update did to it.
+struct GoldenUpdate {
+  std::string path;
+  /// "created"; "unchanged" (the same bytes); or "updated: " and how the values differed
+  /// ("A: 3 values beyond tolerance, max |difference| 2.4e-04; B: within tolerance, ...").
+  std::string change;
+};
+
 /// What a bake wrote or compared.
 struct BakeReport {
-  std::string output_dir;          ///< where the files went ("" for a check)
+  std::string output_dir;          ///< where the files went ("" for a check, the golden directory for an update)
   std::vector<BakedTable> tables;  ///< in the recipe's order
   std::string manifest;            ///< OUTPUT_DIR/manifest.json ("" for a check)
   std::string report;              ///< the report file written, or ""
   std::optional<PathDiff> check;   ///< the comparison with the golden files, for a check
-  int exit_status = 0;             ///< 0: written, or equal within tolerance; 1: a check found differences
+  std::vector<GoldenUpdate> updates;  ///< a check with `update`: each golden file, in the tables' order
+  int exit_status = 0;             ///< 0: written (or updated), or equal within tolerance; 1: a check found differences
 
   std::vector<TableReport> summaries() const;
 };
@@ -81,6 +93,11 @@ struct BakeReport {
 /// Throws UserError for bad options (exit code 2), OutputError, ReadError (a golden file),
 /// Interrupted (SIGINT, SIGTERM; nothing is replaced) and InternalError.
 BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& options = {});
+
+/// The files bake_recipe(recipe, options) would write, without baking: each selected table's
+/// files in the order of its formats, then the manifest and the report (a check: only the report;
+/// an update: the golden files). Build systems declare them as the bake's outputs.
+std::vector<std::string> planned_outputs(const Recipe& recipe, const PipelineOptions& options = {});
 
 /// Limits oneTBB to `threads` workers while the returned object lives (0: all cores, no limit);
 /// throws UserError for a negative count.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `brdfbake bake`: the command line's options -> the pipeline (brdfbake/pipeline.h) -> what it prints.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -68,6 +69,7 @@ PipelineOptions pipeline_options(const BakeOptions& o, CLI::App* command, const 
   if (command->get_option("--report")->count() > 0) p.report = o.report;
   p.only = o.only;
   p.check = o.check;
+  p.update = o.update;
   p.tolerance = o.tolerance;
   p.preview = o.preview;
   p.threads = o.threads;
@@ -85,16 +87,62 @@ PipelineOptions pipeline_options(const BakeOptions& o, CLI::App* command, const 
   return p;
 }
 
+/// `word` as one shell word: as it is if it holds only characters no shell treats specially.
+std::string shell_word(const std::string& word) {
+  const auto plain = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_-./=:,+@%", c); };
+  if (!word.empty() && std::all_of(word.begin(), word.end(), plain)) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+/// The command that makes this check's bake the golden files: the same recipe (or preset) and
+/// tables, `--check DIR --update`, runnable as printed.
+std::string update_command(const BakeOptions& o, const RecipeSource& source) {
+  const std::string exe = executable_path();
+  std::string c = shell_word(exe.empty() ? "brdfbake" : exe) + " bake ";
+  c += source.preset.empty() ? shell_word(source.file) : "--preset " + shell_word(source.preset);
+  for (const std::string& name : o.only) c += " --only " + shell_word(name);
+  return c + " --check " + shell_word(o.check) + " --update";
+}
+
+/// --update: one line per golden file (its path and what changed), then how many changed.
+int report_updates(const BakeReport& r) {
+  size_t changed = 0;
+  for (const GoldenUpdate& u : r.updates) {
+    std::cout << u.path << ": " << u.change << "\n";
+    changed += u.change != "unchanged";
+  }
+  const std::string all = std::to_string(r.updates.size());
+  std::cout << "brdfbake bake: " << (changed ? "wrote " + std::to_string(changed) + " of the " + all + " golden files in "
+                                             : "the " + all + " golden files already held this bake in ")
+            << r.output_dir << "\n";
+  return 0;
+}
+
+/// A check: the comparison, and when it failed, how to accept the bake as the new golden files.
+int report_check(const BakeReport& r, const BakeOptions& o, const RecipeSource& source) {
+  const int code = report_diff(*r.check, false);
+  if (code != 0) std::cout << "brdfbake bake: if the new tables are right, make them the golden files with:\n  " << update_command(o, source) << "\n";
+  return code;
+}
+
 }  // namespace
 
 int run_bake(const BakeOptions& o, CLI::App* command) {
   if (o.preset == "list") return list_presets(preset_directories(executable_path()));
   const RecipeSource source = chosen_recipe(o, command);
   const Recipe recipe = load_recipe(source.file);
-  std::optional<ProgressLine> progress(std::in_place, !o.quiet, o.check.empty() ? "writing" : "comparing");
-  const BakeReport r = bake_recipe(recipe, pipeline_options(o, command, source, progress));
+  std::optional<ProgressLine> progress(std::in_place, !o.quiet && !o.list_outputs, o.check.empty() || o.update ? "writing" : "comparing");
+  const PipelineOptions options = pipeline_options(o, command, source, progress);
+  if (o.list_outputs) {
+    for (const std::string& path : planned_outputs(recipe, options)) std::cout << path << "\n";
+    return 0;
+  }
+  const BakeReport r = bake_recipe(recipe, options);
   progress.reset();
-  return r.check ? report_diff(*r.check, false) : r.exit_status;
+  if (o.update) return report_updates(r);
+  return r.check ? report_check(r, o, source) : r.exit_status;
 }
 
 }  // namespace brdfbake::cli

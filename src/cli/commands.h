@@ -24,6 +24,8 @@ struct BakeOptions {
   std::string recipe = "configs/default.toml";
   std::string preset;  ///< NAME of configs/presets/NAME.toml, or "list"
   std::string check;   ///< --check DIR: diff against golden files instead of writing
+  bool update = false;        ///< --update (with --check DIR): write the bake's files into DIR
+  bool list_outputs = false;  ///< --list-outputs: print the files the bake would write, bake nothing
   DiffTolerance tolerance;
   std::string output_dir;  ///< overrides the recipe's [output] dir
   int threads = 0;         ///< 0: all cores

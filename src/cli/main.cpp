@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
   bake->add_option("--report", bake_options.report, "Write a JSON report of the bake to FILE")->type_name("FILE");
   bake->add_option("--check", bake_options.check, "Bake in memory and diff against the golden files in DIR (exit 0 equal, 1 different)")
       ->type_name("DIR");
+  bake->add_flag("--update", bake_options.update,
+                  "With --check DIR: write this bake's files into DIR (created if missing), saying how each changed");
+  bake->add_flag("--list-outputs", bake_options.list_outputs, "Print the files this bake would write, one a line, and bake nothing");
   add_tolerance_options(bake, bake_options.tolerance);
   add_colour_options(bake, bake_options.preview);
   InspectOptions inspect_options;

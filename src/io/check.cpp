@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <csetjmp>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -357,6 +358,18 @@ void check_table(const Table& t, const TableOutput& spec, const std::string& gol
     }
     out.tables.push_back(named(check_format(f, t, path, tol, preview), path));
   }
+}
+
+std::string change_summary(const TableDiff& d) {
+  if (!d.mismatches.empty()) return d.mismatches.front();
+  std::string s;
+  char max[32];
+  for (const ChannelDiff& c : d.channels) {
+    std::snprintf(max, sizeof max, "%.2g", c.max_abs);
+    const std::string beyond = c.exceeding == 1 ? "1 value beyond tolerance" : std::to_string(c.exceeding) + " values beyond tolerance";
+    s += (s.empty() ? "" : "; ") + c.name + ": " + (c.exceeding ? beyond : "within tolerance") + ", max |difference| " + max;
+  }
+  return s.empty() ? "no values compared" : s;
 }
 
 void require_comparison(const PathDiff& d, const std::string& golden_dir) {

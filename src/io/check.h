@@ -32,6 +32,11 @@ std::vector<double> parse_c_include(const std::string& text, const std::string& 
 void check_table(const Table& t, const TableOutput& spec, const std::string& golden_dir, const DiffTolerance& tol,
                  const PreviewOptions& preview, PathDiff& out);
 
+/// How a golden file and the bake differ, in one line: the first structural mismatch, else per
+/// channel "A: 3 values beyond tolerance, max |difference| 2.4e-04" or "B: within tolerance, max
+/// |difference| 0" (`bake --check DIR --update` prints it for each file it replaces).
+std::string change_summary(const TableDiff& d);
+
 /// Throws ReadError "nothing to compare" if `d` compared no file and found none missing.
 void require_comparison(const PathDiff& d, const std::string& golden_dir);
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 #include "platform/cancel.h"
@@ -10,6 +12,7 @@
 #include "io/check.h"
 #include "io/manifest.h"
 #include "platform/output_dir.h"
+#include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
 #include "tables/auto_size.h"
 #include "brdfbake/tables/bake.h"
@@ -34,14 +37,28 @@ Specs select_tables(const Recipe& recipe, const std::vector<std::string>& names)
   return specs;
 }
 
+/// Where a bake writes: its output directory and manifest; an update the golden directory and no
+/// manifest; a plain check neither (only the report).
+BakeReport planned_report(const Recipe& recipe, const PipelineOptions& o) {
+  BakeReport r;
+  r.report = o.report.value_or("");
+  if (o.check.empty()) {
+    r.output_dir = o.output_dir.value_or(recipe.output_dir);
+    r.manifest = (std::filesystem::path(r.output_dir) / "manifest.json").string();
+  } else if (o.update) {
+    r.output_dir = o.check;
+  }
+  return r;
+}
+
 /// What a bake will write, and what writes each: the tables' files, the manifest, the report.
 std::vector<PlannedFile> planned_files(const BakeReport& r, const Specs& specs) {
   std::vector<PlannedFile> files;
-  for (const TableJob* job : specs) {
+  for (const TableJob* job : r.output_dir.empty() ? Specs{} : specs) {
     const TableOutput& spec = output_of(*job);
     for (Format f : spec.formats) files.push_back({output_path(spec, f, r.output_dir), "table '" + spec.name + "' (" + name(f) + ")"});
   }
-  files.push_back({r.manifest, "the manifest"});
+  if (!r.manifest.empty()) files.push_back({r.manifest, "the manifest"});
   if (!r.report.empty()) files.push_back({r.report, "--report"});
   return files;
 }
@@ -117,6 +134,20 @@ Table bake_observed(const TableJob& job, const PipelineObserver& observer) {
   }
 }
 
+/// A check compares `table` with its golden files; an update, which replaces them, one at a time,
+/// so that a golden file that cannot be read is replaced and the others still compared.
+void compare_with_golden(const Table& table, const TableOutput& spec, const PipelineOptions& o, PathDiff& out) {
+  if (!o.update) return check_table(table, spec, o.check, o.tolerance, o.preview, out);
+  for (Format f : spec.formats) {
+    TableOutput one = spec;
+    one.formats = {f};
+    try {
+      check_table(table, one, o.check, o.tolerance, o.preview, out);
+    } catch (const ReadError&) {  // golden_updates: "its golden copy could not be read"
+    }
+  }
+}
+
 /// Bakes each table and writes it into the output directory (to temporaries: the current
 /// OutputBatch renames them) or, for a check, compares it with its golden files.
 void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r) {
@@ -127,8 +158,8 @@ void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r) {
       if (o.observer.warning) o.observer.warning(table.name, w);
     }
     std::vector<std::string> files;
-    if (r.check) check_table(table, spec, o.check, o.tolerance, o.preview, *r.check);
-    else files = write_table_into(table, spec, r.output_dir, o.preview);
+    if (r.check) compare_with_golden(table, spec, o, *r.check);
+    if (!r.check || o.update) files = write_table_into(table, spec, r.output_dir, o.preview);
     TableReport summary = report_of(table);
     r.tables.push_back({std::move(table), std::move(summary), std::move(files)});
   }
@@ -156,10 +187,45 @@ std::vector<ManifestTable> manifest_tables(const Specs& specs, const BakeReport&
   return tables;
 }
 
+/// Whether the file at `a` holds the same bytes as the file at `b`.
+bool same_bytes(const std::string& a, const std::string& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  return std::equal(std::istreambuf_iterator<char>(fa), {}, std::istreambuf_iterator<char>(fb), {});
+}
+
+/// What an update does to each golden file: its bake, written to a temporary, against the file.
+std::vector<GoldenUpdate> golden_updates(const BakeReport& r) {
+  std::vector<GoldenUpdate> updates;
+  for (const BakedTable& t : r.tables) {
+    for (const std::string& path : t.files) {
+      const auto compared = std::find_if(r.check->tables.begin(), r.check->tables.end(), [&](const TableDiff& d) { return d.golden == path; });
+      if (!std::filesystem::exists(path)) updates.push_back({path, "created"});
+      else if (compared == r.check->tables.end()) updates.push_back({path, "updated: its golden copy could not be read"});
+      else if (same_bytes(current_location(path), path)) updates.push_back({path, "unchanged"});
+      else updates.push_back({path, "updated: " + change_summary(*compared)});
+    }
+  }
+  return updates;
+}
+
+/// A check with update: the comparison as a check makes it, then every file written into the
+/// golden directory as a bake writes it (no manifest), renamed into place together.
+BakeReport update_recipe(const Specs& specs, const PipelineOptions& o, BakeReport r) {
+  if (!r.report.empty()) throw UserError("--update: --report is not taken with it (the update says what it changed)");
+  const std::unique_ptr<DirectoryLock> lock = prepare_output(r, specs, o.preview);
+  OutputBatch batch;
+  r.check.emplace();
+  bake_tables(specs, o, r);
+  lock->check_in_place();
+  r.updates = golden_updates(r);
+  throw_if_stopped();
+  batch.commit();
+  throw_if_stopped();
+  return r;
+}
+
 /// A bake that writes: the tables, the manifest and the report, renamed into place together.
 BakeReport write_recipe(const Recipe& recipe, const Specs& specs, const PipelineOptions& o, BakeReport r) {
-  r.output_dir = o.output_dir.value_or(recipe.output_dir);
-  r.manifest = (std::filesystem::path(r.output_dir) / "manifest.json").string();
   const std::unique_ptr<DirectoryLock> lock = prepare_output(r, specs, o.preview);
   OutputBatch batch;  // every file appears at the end, together, or none does
   bake_tables(specs, o, r);
@@ -188,12 +254,19 @@ BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& o) {
   if (o.output_dir && o.output_dir->empty()) throw UserError("-o: the output directory must not be empty");
   if (o.report && o.report->empty()) throw UserError("--report: the file name must not be empty");
   const auto threads = thread_limit(o.threads);
-  if (!o.check.empty() && !std::filesystem::is_directory(o.check)) {
-    throw UserError("--check " + o.check + ": not a directory of golden tables");
+  if (o.update && o.check.empty()) throw UserError("--update: needs --check DIR, the golden directory it writes");
+  if (!o.check.empty() && !o.update && !std::filesystem::is_directory(o.check)) {
+    throw UserError("--check " + o.check + ": not a directory of golden tables (--update creates it)");
   }
-  BakeReport r;
-  r.report = o.report.value_or("");
+  BakeReport r = planned_report(recipe, o);
+  if (o.update) return update_recipe(specs, o, std::move(r));
   return o.check.empty() ? write_recipe(recipe, specs, o, std::move(r)) : check_recipe(specs, o, std::move(r));
+}
+
+std::vector<std::string> planned_outputs(const Recipe& recipe, const PipelineOptions& o) {
+  std::vector<std::string> paths;
+  for (const PlannedFile& f : planned_files(planned_report(recipe, o), select_tables(recipe, o.only))) paths.push_back(f.path);
+  return paths;
 }
 
 std::unique_ptr<tbb::global_control> thread_limit(int threads) {

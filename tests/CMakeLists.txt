@@ -34,7 +34,7 @@ brdfbake_test(recipe_test recipe/recipe_test.cpp)
 brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
 target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp
-              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp COST 10)
+              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp cli/update_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 target_link_libraries(cli_test PRIVATE PkgConfig::OPENEXR)  # gate_test writes a third-party EXR
 # LD_PRELOADed by the interrupt tests: logs fsync and rename, raises a signal at the first rename.

@@ -34,7 +34,7 @@ brdfbake_test(recipe_test recipe/recipe_test.cpp)
 brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
 target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp
-              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp COST 10)
+              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp cli/update_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 target_link_libraries(cli_test PRIVATE PkgConfig::OPENEXR)  # gate_test writes a third-party EXR
 # LD_PRELOADed by the interrupt tests: logs fsync and rename, raises a signal at the first rename.
@@ -59,7 +59,8 @@ add_custom_target(generated_headers DEPENDS ${header_dir}/dfg_half.h ${header_di
 brdfbake_test(c_header_test io/c_header_test.cpp)
 add_dependencies(c_header_test generated_headers)
 target_include_directories(c_header_test PRIVATE ${header_dir})
-target_compile_definitions(c_header_test PRIVATE BRDFBAKE_GENERATED="${header_dir}")
+# The header tests compile generated headers with this compiler at several standards.
+target_compile_definitions(c_header_test PRIVATE BRDFBAKE_GENERATED="${header_dir}" BRDFBAKE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(c_header_test PRIVATE PkgConfig::OPENEXR)
 add_subdirectory(install)
 

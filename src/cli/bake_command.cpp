@@ -123,7 +123,9 @@ int report_updates(const BakeReport& r) {
 /// A check: the comparison, and when it failed, how to accept the bake as the new golden files.
 int report_check(const BakeReport& r, const BakeOptions& o, const RecipeSource& source) {
   const int code = report_diff(*r.check, false);
-  if (code != 0) std::cout << "brdfbake bake: if the new tables are right, make them the golden files with:\n  " << update_command(o, source) << "\n";
+  if (code != 0) {
+    std::cout << "brdfbake bake: if the new tables are right, make them the golden files with:\n  " << update_command(o, source) << "\n";
+  }
   return code;
 }
 

@@ -198,7 +198,8 @@ std::vector<GoldenUpdate> golden_updates(const BakeReport& r) {
   std::vector<GoldenUpdate> updates;
   for (const BakedTable& t : r.tables) {
     for (const std::string& path : t.files) {
-      const auto compared = std::find_if(r.check->tables.begin(), r.check->tables.end(), [&](const TableDiff& d) { return d.golden == path; });
+      const auto compared_with = [&](const TableDiff& d) { return d.golden == path; };
+      const auto compared = std::find_if(r.check->tables.begin(), r.check->tables.end(), compared_with);
       if (!std::filesystem::exists(path)) updates.push_back({path, "created"});
       else if (compared == r.check->tables.end()) updates.push_back({path, "updated: its golden copy could not be read"});
       else if (same_bytes(current_location(path), path)) updates.push_back({path, "unchanged"});

@@ -5,9 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "brdfbake/io/writer.h"
+#include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/job.h"
+#include "io/check.h"
 #include "io/shader_code.h"
 
 namespace brdfbake {
@@ -202,6 +208,42 @@ TEST(ShaderText, IdentifiersAreValidInBothDialects) {
   EXPECT_EQ(shader_identifier("dfg_"), "dfg");
   EXPECT_EQ(shader_identifier("-"), "t");
   EXPECT_EQ(shader_identifier("PreIntegratedGF"), "PreIntegratedGF");
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ShaderFiles, RecipesWriteThemAndCheckComparesTheirBytes) {
+  const Recipe r = parse_recipe("[[table]]\nname = \"lut\"\nkind = \"dfg\"\nsize = [4, 4]\nformats = [\"glsl\", \"hlsl\"]\n", "r.toml");
+  const TableOutput& spec = output_of(r.tables.at(0));
+  ASSERT_EQ(spec.formats, (std::vector<Format>{Format::glsl, Format::hlsl}));
+  Table t = code_table("dfg", {mu_axis(4, Grid::texel_center), roughness_axis(4, Grid::texel_center, Mapping::squared)}, {"A", "B"});
+  t.name = spec.name;
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "shader_files";
+  std::filesystem::remove_all(dir);
+  const std::vector<std::string> written = write_table(t, spec, dir.string());
+  ASSERT_EQ(written, (std::vector<std::string>{(dir / "lut.glsl").string(), (dir / "lut.hlsl").string()}));
+  EXPECT_EQ(file_text(dir / "lut.glsl"), shader_code(t, ShaderDialect::glsl));
+  EXPECT_EQ(file_text(dir / "lut.hlsl"), shader_code(t, ShaderDialect::hlsl));
+  PathDiff same;
+  check_table(t, spec, dir.string(), {}, {}, same);
+  ASSERT_EQ(same.tables.size(), 2u);
+  EXPECT_TRUE(same.equal());
+  // One byte changed in the golden copy: the check names the file and the byte.
+  std::string golden = file_text(dir / "lut.hlsl");
+  golden[100] ^= 1;
+  std::ofstream(dir / "lut.hlsl", std::ios::binary) << golden;
+  PathDiff changed;
+  check_table(t, spec, dir.string(), {}, {}, changed);
+  EXPECT_FALSE(changed.equal());
+  ASSERT_EQ(changed.tables.at(1).mismatches.size(), 1u);
+  EXPECT_NE(changed.tables[1].mismatches[0].find("shader code bytes"), std::string::npos) << changed.tables[1].mismatches[0];
+  EXPECT_NE(changed.tables[1].mismatches[0].find("first difference at byte 100"), std::string::npos) << changed.tables[1].mismatches[0];
+  EXPECT_TRUE(changed.tables.at(0).mismatches.empty());
 }
 
 }  // namespace

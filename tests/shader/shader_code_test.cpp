@@ -15,25 +15,16 @@
 #include "brdfbake/tables/job.h"
 #include "io/check.h"
 #include "io/shader_code.h"
+#include "sample_arguments.h"
 
 namespace brdfbake {
 namespace {
-
-/// The shader argument of stored sample i, from the axis' own arithmetic (axis.cpp): the plain
-/// grid's sample size-1-i when the axis is flipped (the shared contract), r = sqrt(alpha) on a
-/// roughness axis.
-double argument_of_sample(const Axis& a, int i) {
-  Axis plain = a;
-  plain.flipped = false;
-  const double p = plain.parameter_at(a.flipped ? a.size - 1 - i : i);
-  return a.parameter == "alpha" ? std::sqrt(p) : p;
-}
 
 /// Every stored sample of `a` must be read at its texel centre.
 void expect_samples_at_centres(const Axis& a, const std::string& what) {
   const AxisLookup l = axis_lookup(a);
   for (int i = 0; i < a.size; ++i) {
-    const double t = texture_coordinate(l, argument_of_sample(a, i));
+    const double t = texture_coordinate(l, shader_test::argument_of_sample(a, i));
     EXPECT_NEAR(t, (i + 0.5) / a.size, 1e-12) << what << ", stored sample " << i << " of " << a.size;
   }
 }

@@ -5,17 +5,21 @@
 // OUT/<recipe stem>/, and beside them the wrappers compile_shaders.py compiles: NAME.es.frag
 // (GLSL ES 3.00), NAME.vk.frag (GLSL 4.50 for Vulkan) and NAME.ps.hlsl (an HLSL pixel shader),
 // each the generated text after the includer's #version and precision lines, with a main() that
-// calls every generated function (a function nobody calls would not be compiled through).
+// calls every generated function (a function nobody calls would not be compiled through); and
+// NAME.json, the stored values and the sample arguments apply_functions.py runs the code on.
 // Also writes, per recipe, a copy of its first 2-D table with the roughness axis flipped.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "brdfbake/io/writer.h"
 #include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/bake.h"
 #include "io/shader_code.h"
+#include "sample_arguments.h"
 
 namespace fs = std::filesystem;
 using namespace brdfbake;
@@ -90,8 +94,28 @@ std::string hlsl_wrapper(const Table& t) {
   return s + "float4 main(float4 v : TEXCOORD0) : SV_Target {\n  float4 acc = 0;\n" + calls(fs) + "  return acc;\n}\n";
 }
 
+/// NAME.json for apply_functions.py: the values as stored, the channel names, per axis the lookup
+/// argument it takes and the argument of each stored sample.
+void write_values(const Table& t, const fs::path& path) {
+  nlohmann::ordered_json axes = nlohmann::json::array();
+  for (const Axis& a : t.axes) {
+    std::vector<double> args;
+    for (int i = 0; i < a.size; ++i) args.push_back(shader_test::argument_of_sample(a, i));
+    axes.push_back({{"parameter", a.parameter}, {"size", a.size}, {"arguments", args}});
+  }
+  std::vector<std::string> channels;
+  for (const Channel& c : t.channels) channels.push_back(c.name);
+  std::vector<double> stored;
+  for (double v : t.values) stored.push_back(stored_value(v, t.storage));
+  const nlohmann::ordered_json j{{"name", t.name}, {"kind", t.kind}, {"channels", channels}, {"axes", axes},
+                                 {"distribution", t.attribute("distribution")}, {"masking", t.attribute("masking")},
+                                 {"error_estimate", t.max_error()}, {"values", stored}};
+  std::ofstream(path) << j.dump() << "\n";
+}
+
 void write_samples(const Table& t, const TableOutput& spec, const fs::path& dir) {
   write_table(t, spec, dir.string());
+  write_values(t, dir / (spec.name + ".json"));
   std::ofstream(dir / (spec.name + ".es.frag")) << glsl_wrapper(t, true);
   std::ofstream(dir / (spec.name + ".vk.frag")) << glsl_wrapper(t, false);
   std::ofstream(dir / (spec.name + ".ps.hlsl")) << hlsl_wrapper(t);

@@ -5,29 +5,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "brdfbake/io/writer.h"
+#include "brdfbake/recipe/recipe.h"
 #include "brdfbake/tables/job.h"
+#include "io/check.h"
 #include "io/shader_code.h"
+#include "sample_arguments.h"
 
 namespace brdfbake {
 namespace {
-
-/// The shader argument of stored sample i, from the axis' own arithmetic (axis.cpp): the plain
-/// grid's sample size-1-i when the axis is flipped (the shared contract), r = sqrt(alpha) on a
-/// roughness axis.
-double argument_of_sample(const Axis& a, int i) {
-  Axis plain = a;
-  plain.flipped = false;
-  const double p = plain.parameter_at(a.flipped ? a.size - 1 - i : i);
-  return a.parameter == "alpha" ? std::sqrt(p) : p;
-}
 
 /// Every stored sample of `a` must be read at its texel centre.
 void expect_samples_at_centres(const Axis& a, const std::string& what) {
   const AxisLookup l = axis_lookup(a);
   for (int i = 0; i < a.size; ++i) {
-    const double t = texture_coordinate(l, argument_of_sample(a, i));
+    const double t = texture_coordinate(l, shader_test::argument_of_sample(a, i));
     EXPECT_NEAR(t, (i + 0.5) / a.size, 1e-12) << what << ", stored sample " << i << " of " << a.size;
   }
 }
@@ -202,6 +199,42 @@ TEST(ShaderText, IdentifiersAreValidInBothDialects) {
   EXPECT_EQ(shader_identifier("dfg_"), "dfg");
   EXPECT_EQ(shader_identifier("-"), "t");
   EXPECT_EQ(shader_identifier("PreIntegratedGF"), "PreIntegratedGF");
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ShaderFiles, RecipesWriteThemAndCheckComparesTheirBytes) {
+  const Recipe r = parse_recipe("[[table]]\nname = \"lut\"\nkind = \"dfg\"\nsize = [4, 4]\nformats = [\"glsl\", \"hlsl\"]\n", "r.toml");
+  const TableOutput& spec = output_of(r.tables.at(0));
+  ASSERT_EQ(spec.formats, (std::vector<Format>{Format::glsl, Format::hlsl}));
+  Table t = code_table("dfg", {mu_axis(4, Grid::texel_center), roughness_axis(4, Grid::texel_center, Mapping::squared)}, {"A", "B"});
+  t.name = spec.name;
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "shader_files";
+  std::filesystem::remove_all(dir);
+  const std::vector<std::string> written = write_table(t, spec, dir.string());
+  ASSERT_EQ(written, (std::vector<std::string>{(dir / "lut.glsl").string(), (dir / "lut.hlsl").string()}));
+  EXPECT_EQ(file_text(dir / "lut.glsl"), shader_code(t, ShaderDialect::glsl));
+  EXPECT_EQ(file_text(dir / "lut.hlsl"), shader_code(t, ShaderDialect::hlsl));
+  PathDiff same;
+  check_table(t, spec, dir.string(), {}, {}, same);
+  ASSERT_EQ(same.tables.size(), 2u);
+  EXPECT_TRUE(same.equal());
+  // One byte changed in the golden copy: the check names the file and the byte.
+  std::string golden = file_text(dir / "lut.hlsl");
+  golden[100] ^= 1;
+  std::ofstream(dir / "lut.hlsl", std::ios::binary) << golden;
+  PathDiff changed;
+  check_table(t, spec, dir.string(), {}, {}, changed);
+  EXPECT_FALSE(changed.equal());
+  ASSERT_EQ(changed.tables.at(1).mismatches.size(), 1u);
+  EXPECT_NE(changed.tables[1].mismatches[0].find("shader code bytes"), std::string::npos) << changed.tables[1].mismatches[0];
+  EXPECT_NE(changed.tables[1].mismatches[0].find("first difference at byte 100"), std::string::npos) << changed.tables[1].mismatches[0];
+  EXPECT_TRUE(changed.tables.at(0).mismatches.empty());
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ namespace {
 
 /// True if x lies between the first and the last sample of the axis (no clamping), in either order.
 bool interpolated(const Axis& a, double x) {
-  const auto [lo, hi] = std::minmax(a.coordinate(0), a.coordinate(a.size - 1));
-  return x >= lo && x <= hi;
+  const double first = a.coordinate(0), last = a.coordinate(a.size - 1);
+  return x >= std::min(first, last) && x <= std::max(first, last);
 }
 
 }  // namespace

@@ -104,7 +104,7 @@ std::string c_header(const Table& t) {
   s += "/// Index of channel c at (x, y, z): values are row by row (" + order(t) + "), channels interleaved.\n";
   s += "inline constexpr int index(int x, int y, int z, int c) { return ((z * height + y) * width + x) * channels + c; }\n";
   const bool half_bits = t.storage == Precision::half;
-  s += std::string("/// ") + (half_bits ? "IEEE 754 binary16 bits of each value." : "Each value, as float.") + "\n";
+  s += std::string("/// ") + (half_bits ? "IEEE 754 binary16 bits of each value." : is_unorm(t.storage) ? "Not binary16 bits." : "Each value, as float.") + "\n";
   s += std::string("inline constexpr bool half_bits = ") + (half_bits ? "true" : "false") + ";\n";
   if (is_unorm(t.storage)) {
     s += "/// data[] holds " + literal_form(t).text + ": divide by unorm_scale (precision " + name(t.storage) + ").\n";

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -241,6 +242,16 @@ class MemoryStream : public Imf::IStream {
   size_t at_ = 0;
 };
 
+/// A unorm table's floats (unorm_note) back to the exact k / (2^bits - 1) they round: the EXR then
+/// reads as its KTX2 does. Values that are not the float of such a k (a foreign file) stay as they are.
+void snap_to_unorm(Table& t) {
+  if (!is_unorm(t.storage)) return;
+  for (double& v : t.values) {
+    const double k = stored_value(v, t.storage);
+    if (std::abs(v - k) <= 0x1p-24) v = k;
+  }
+}
+
 /// One line of an exception's message.
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
@@ -310,6 +321,7 @@ Table decode_exr(const std::string& bytes, const std::string& path, Precision* p
     t.storage = all_half ? Precision::half : Precision::float32;
     if (pixels_type) *pixels_type = any_half ? Precision::half : Precision::float32;
     apply_description(t, keys, names);
+    snap_to_unorm(t);
     return t;
   } catch (const ReadError&) {
     throw;

@@ -338,8 +338,9 @@ void refuse_unbounded_unorm(KeyReader& r, Precision precision, const Job& job, c
     if (bound <= 1) continue;
     r.fail(r.has("precision") ? "precision" : "ktx2_format",
            r.key_in(r.has("precision") ? "precision" : "ktx2_format") + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
-               " of kind " + std::string(job.kind->name) + " reaches " + format_number(bound) +
-               ": use precision \"half\" or \"float\" (a unorm texel is never clipped)");
+               " of kind " + std::string(job.kind->name) +
+               (std::isinf(bound) ? " has no upper bound" : " reaches " + format_number(bound)) +
+               ": use precision \"half\" or \"float\" (unorm storage never clips)");
   }
 }
 

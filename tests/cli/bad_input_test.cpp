@@ -119,6 +119,10 @@ std::vector<Case> cases() {
        "but 'formats' does not list \"ktx2\""},
       {"ktx2_format unknown", dfg + "size = [8, 8]\nformats = [\"ktx2\"]\nktx2_format = \"RGB16F\"\n", bake, Class::recipe,
        "is 'RGB16F', expected"},
+      // The storage keys where they cannot apply (recipe_test has the whole messages).
+      {"flip_y on a 1-D table", table + "kind = \"eavg\"\nsize = [8]\nflip_y = true\n", bake, Class::recipe, "kind eavg is 1-D"},
+      {"ktx2_1d on a 2-D table", dfg + "size = [8, 8]\nformats = [\"ktx2\"]\nktx2_1d = \"2d\"\n", bake, Class::recipe, "this table is 2-D"},
+      {"unorm16 Lambda", table + "kind = \"g1\"\nsize = [8, 8]\nprecision = \"unorm16\"\n", bake, Class::recipe, "channel Lambda of kind g1"},
       // The command line.
       {"unknown option", "", "bake --bogus", Class::usage, "--bogus"},
       {"negative thread count", dfg + "size = [8, 8]\n", bake + " -j -3", Class::usage, "-j -3: the thread count must be 0 (all cores) or more"},

@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "bad.toml:2: key 'name' in table #1 must be a file stem of letters, digits, '_', '-' or '.', not starting with '.'"},
         BadRecipe{"[[table]]\nname = \"a\"\nsize = [16, 16]\n", "bad.toml:1: table 'a' needs a key 'kind'"},
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nprecision = \"double\"\n",
-                  "bad.toml:5: key 'precision' in table 'a' is 'double', expected half or float"},
+                  "bad.toml:5: key 'precision' in table 'a' is 'double', expected half, float, unorm16 or unorm8"},
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nformats = [\"jpg\"]\n",
                   "bad.toml:5: key 'formats' in table 'a' lists 'jpg', expected exr, ktx2, header, inc, png or png16"},
         BadRecipe{"[[table]\nname = \"a\"\n", "bad.toml:1: invalid TOML: Error while parsing table header: expected ']', saw '\\n'"},
@@ -153,7 +153,62 @@ INSTANTIATE_TEST_SUITE_P(
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"glass\"\nsize = [4, 4, 4]\nior_mapping = \"f0-sqrt\"\nior = [1.0, inf]\n",
                   "bad.toml:6: key 'ior' in table 'a' must be [lo, hi], two finite numbers with 0 < lo < hi (hi = inf with ior_clamp)"},
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = \"big\"\n",
-                  "bad.toml:4: key 'size' in table 'a' must be an array [x, y] of integers or \"auto\""}));
+                  "bad.toml:4: key 'size' in table 'a' must be an array [x, y] of integers or \"auto\""},
+        // The storage keys (flip_y, ktx2_1d, unorm precision) where they cannot apply.
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"eavg\"\nsize = [16]\nflip_y = true\n",
+                  "bad.toml:5: key 'flip_y' in table 'a' reverses the rows of a 2-D table; kind eavg is 1-D"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"glass\"\nsize = [4, 4, 4]\nflip_y = true\n",
+                  "bad.toml:5: key 'flip_y' in table 'a' reverses the rows of a 2-D table; kind glass is 3-D"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nformats = [\"ktx2\"]\nktx2_1d = \"2d\"\n",
+                  "bad.toml:6: key 'ktx2_1d' in table 'a' applies only to 1-D tables (how their KTX2 is shaped); this table is 2-D"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"eavg\"\nsize = [16]\nktx2_1d = \"2d\"\n",
+                  "bad.toml:5: key 'ktx2_1d' in table 'a' shapes the KTX2 file, but 'formats' does not list \"ktx2\""},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"eavg\"\nsize = [16]\nformats = [\"ktx2\"]\nktx2_1d = \"3d\"\n",
+                  "bad.toml:6: key 'ktx2_1d' in table 'a' is '3d', expected 1d or 2d"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"g1\"\nsize = [16, 16]\nprecision = \"unorm16\"\n",
+                  "bad.toml:5: key 'precision' in table 'a' stores \"unorm16\", which holds [0, 1], but channel Lambda of kind g1 has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"sheen\"\nsize = [16, 16]\nformats = [\"ktx2\"]\nktx2_format = \"R8G8_UNORM\"\n",
+                  "bad.toml:6: key 'ktx2_format' in table 'a' stores \"unorm8\", which holds [0, 1], but channel E of kind sheen has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"},
+        BadRecipe{"[[table]]\nname = \"a\"\nprecision = \"unorm8\"\nsize = [16, 16]\n[[table.channel]]\nkind = \"g1\"\nchannel = \"G1\"\n"
+                  "[[table.channel]]\nkind = \"g1\"\nchannel = \"Lambda\"\n",
+                  "bad.toml:3: key 'precision' in table 'a' stores \"unorm8\", which holds [0, 1], but channel Lambda of kind g1 has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"}));
+
+TEST(Recipe, ReadsTheStorageKeys) {
+  const Recipe r = parse_recipe(R"([[table]]
+name = "gf"
+kind = "dfg"
+size = [16, 8]
+flip_y = true
+formats = ["ktx2"]
+ktx2_format = "R16G16_UNORM"
+[[table]]
+name = "eavg"
+kind = "eavg"
+size = [32]
+precision = "unorm8"
+formats = ["ktx2", "png16"]
+ktx2_1d = "2d"
+[[table]]
+name = "g"
+size = [8, 8]
+precision = "unorm16"
+flip_y = true
+[[table.channel]]
+kind = "g1"
+channel = "G1"
+)",
+                                "r.toml");
+  EXPECT_TRUE(job(r, 0).flip_y);
+  EXPECT_EQ(job(r, 0).precision, Precision::unorm16) << "ktx2_format R16G16_UNORM sets it";
+  EXPECT_FALSE(job(r, 0).ktx2_2d);
+  EXPECT_EQ(job(r, 1).precision, Precision::unorm8);
+  EXPECT_TRUE(job(r, 1).ktx2_2d);
+  EXPECT_FALSE(job(r, 1).flip_y);
+  const CombinedJob& g = std::get<CombinedJob>(r.tables.at(2));
+  EXPECT_EQ(g.precision, Precision::unorm16) << "G1 is bounded by 1: a g1 table's G1 channel may be unorm";
+  EXPECT_TRUE(g.channels.at(0).job.flip_y) << "the table's flip_y reaches its sources";
+  EXPECT_FALSE(job(parse_recipe(minimal, "r.toml"), 0).flip_y);
+}
 
 TEST(Recipe, ReadsTheMethodAndAutoSizeKeys) {
   const Recipe r = parse_recipe(R"([[table]]

@@ -120,11 +120,12 @@ Table bake_auto_size(const Job& spec, const ProgressFn& progress, const AutoSize
     const auto reporter = [&](const std::string& stage) { return observer.stage ? observer.stage(stage) : progress; };
     Table t = bake(trial, reporter("trial " + size_text(trial.size)));
     const Table truth = bake(reference, reporter("reference " + size_text(reference.size) + " for " + size_text(trial.size)));
-    const LookupError as_float = lookup_error(t, truth, Precision::float32, spec.lookup_min_nov);
+    // The lookups read the stored values: a precision key's own (a unorm quantum is in the
+    // budget), or half where half meets the tolerance, else float.
     const LookupError as_half = lookup_error(t, truth, Precision::half, spec.lookup_min_nov);
     const bool half_ok = spec.auto_precision && as_half.inside <= spec.lookup_tolerance;
     const Precision chosen = spec.auto_precision ? (half_ok ? Precision::half : Precision::float32) : spec.precision;
-    const LookupError err = chosen == Precision::half ? as_half : as_float;
+    const LookupError err = chosen == Precision::half ? as_half : lookup_error(t, truth, chosen, spec.lookup_min_nov);
     // Stop where no larger size helps: from 64 on (before, the clamped edges cover much of the
     // table and the error need not fall), the error fell by less than a quarter over two doublings.
     const bool stalled = n >= 64 && err.inside > 0.75 * history[history.size() - 2];

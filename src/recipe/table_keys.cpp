@@ -215,6 +215,18 @@ void read_auto_size(KeyReader& r, Job& s) {
 }
 
 
+/// size = "auto" with unorm storage: the lookups read values rounded by up to half a quantum, so a
+/// lookup_tolerance below that is met by no size (the search would climb to 4096 in vain).
+void refuse_unreachable_lookup(KeyReader& r, const Job& s) {
+  if (!s.auto_size || !is_unorm(s.precision)) return;
+  const double rounding = 0.5 / unorm_scale(s.precision);
+  if (s.lookup_tolerance > rounding) return;
+  r.fail(r.has("lookup_tolerance") ? "lookup_tolerance" : "size",
+         r.where() + ": size = \"auto\" with lookup_tolerance " + format_number(s.lookup_tolerance, 3) + " cannot be met at precision \"" +
+             name(s.precision) + "\", whose rounding alone is up to " + format_number(rounding, 3) +
+             ": raise lookup_tolerance above it or store half or float");
+}
+
 /// The stem every file of the table is named by.
 std::string read_table_name(KeyReader& r) {
   if (!r.has("name")) r.fail_entry(r.where() + " needs a key 'name'");
@@ -375,6 +387,7 @@ Job read_job(KeyReader& r, bool name_the_entry) {
   read_method(r, s);
   read_ktx2_format(r, s, s.auto_precision, static_cast<int>(s.kind->channels(s).size()));
   read_ktx2_1d(r, s, dims);
+  refuse_unreachable_lookup(r, s);
   // A combined table's sources are checked for the channel each gives (recipe.cpp).
   if (name_the_entry) refuse_unbounded_unorm(r, s.precision, s, s.kind->channels(s));
   refuse_unread(r);

@@ -171,7 +171,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "bad.toml:6: key 'ktx2_format' in table 'a' stores \"unorm8\", which holds [0, 1], but channel E of kind sheen has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"},
         BadRecipe{"[[table]]\nname = \"a\"\nprecision = \"unorm8\"\nsize = [16, 16]\n[[table.channel]]\nkind = \"g1\"\nchannel = \"G1\"\n"
                   "[[table.channel]]\nkind = \"g1\"\nchannel = \"Lambda\"\n",
-                  "bad.toml:3: key 'precision' in table 'a' stores \"unorm8\", which holds [0, 1], but channel Lambda of kind g1 has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"}));
+                  "bad.toml:3: key 'precision' in table 'a' stores \"unorm8\", which holds [0, 1], but channel Lambda of kind g1 has no upper bound: use precision \"half\" or \"float\" (unorm storage never clips)"},
+        BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = \"auto\"\nprecision = \"unorm8\"\nlookup_tolerance = 1e-3\n",
+                  "bad.toml:6: table 'a': size = \"auto\" with lookup_tolerance 0.001 cannot be met at precision \"unorm8\", whose rounding alone is up to 0.00196: raise lookup_tolerance above it or store half or float"}));
 
 TEST(Recipe, ReadsTheStorageKeys) {
   const Recipe r = parse_recipe(R"([[table]]

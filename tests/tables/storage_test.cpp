@@ -118,6 +118,26 @@ TEST(Storage, AutoSizeLookupErrorIncludesTheUnormQuantum) {
   EXPECT_GT(as_unorm8.inside, 0.4 * quantum(Precision::unorm8)) << "512 values: some round by nearly half a quantum";
 }
 
+// The search itself: with precision = "unorm8" the lookup error it states and meets is that of
+// the quantised values (recomputed here at the size it chose).
+TEST(Storage, AutoSizeMeetsItsToleranceWithTheQuantisedValues) {
+  Job s = test::node_spec("energy", {0, 0});
+  s.grid = Grid::texel_center, s.roughness = Mapping::squared, s.method = Method::automatic;
+  s.auto_size = true, s.precision = Precision::unorm8, s.lookup_tolerance = 1e-2;
+  const Table t = bake(s);
+  EXPECT_EQ(t.storage, Precision::unorm8);
+  EXPECT_LE(t.lookup_error, 1e-2);
+  Job fixed = s;
+  fixed.auto_size = false, fixed.size = {t.width(), t.height()};
+  Job truth_spec = fixed;
+  truth_spec.size = {4 * t.width() + 1, 4 * t.height() + 1}, truth_spec.grid = Grid::node;
+  fixed.tolerance = truth_spec.tolerance = std::min(s.effective_tolerance(), s.lookup_tolerance / 100);  // as the search bakes
+  const Table again = bake(fixed), truth = bake(truth_spec);
+  EXPECT_EQ(format_number(lookup_error(again, truth, Precision::unorm8, s.lookup_min_nov).inside, 3), t.attribute("lookup_error"));
+  EXPECT_NE(format_number(lookup_error(again, truth, Precision::float32, s.lookup_min_nov).inside, 3), t.attribute("lookup_error"))
+      << "the float lookups would state another error";
+}
+
 // The default tolerance of diff / bake --check: the golden's estimate plus two units of the
 // coarser pixel type, for unorm8 2 / 255.
 TEST(Storage, DefaultDiffToleranceAllowsTwoUnormQuanta) {

@@ -451,12 +451,16 @@ class Decoder {
     }
     for (size_t k = 0; k < want.size(); ++k) {
       const uint32_t got = get<uint32_t>(b_.data() + h_.dfd_offset + 4 * k);
-      if (got == want[k]) continue;
+      if (got == want[k] || (k == 3 && bt709_for_unspecified(got, want[k]))) continue;
       const std::string field = dfd_field(k, got ^ want[k]);
       fail("DFD " + field + " does not match " + f.name + " (word " + std::to_string(k) + " is 0x" + hex(got) +
            ", the spec gives 0x" + hex(want[k]) + ")");
     }
   }
+
+  /// Word 3 with BT.709 primaries where brdfbake writes UNSPECIFIED: what brdfbake wrote before,
+  /// and what KTX-Software's dfdutils writes for every format. The values read the same.
+  static bool bt709_for_unspecified(uint32_t got, uint32_t want) { return (got ^ want) == 1u << 8 && (got >> 8 & 0xFF) == 1; }
 
   static std::string hex(uint32_t v) {
     char s[9];

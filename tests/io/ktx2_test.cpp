@@ -316,6 +316,18 @@ TEST(Ktx2, ReadsFilesWithoutSelfDescription) {
   EXPECT_EQ(r.values, sample_table({2, Precision::float32, 2}).values);
 }
 
+// brdfbake wrote BT.709 primaries before, and KTX-Software's dfdutils writes them for every format:
+// such files read as the same table (and are written back with UNSPECIFIED).
+TEST(Ktx2, ReadsTheSameTableWithBt709Primaries) {
+  const Bytes ours = encode_ktx2(sample_table({2, Precision::half, 2}));
+  Bytes bt709 = ours;
+  ASSERT_EQ(bt709[117], 0) << "colorPrimaries UNSPECIFIED";
+  bt709[117] = 1;
+  const Table r = decode_ktx2(bt709, "bt709.ktx2");
+  EXPECT_EQ(r.values, decode_ktx2(ours, "ours.ktx2").values);
+  EXPECT_EQ(encode_ktx2(r), ours);
+}
+
 TEST(Ktx2, WritesAtomicallyAndReadTableDispatches) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "brdfbake_ktx2_test";
   std::filesystem::create_directories(dir);
@@ -372,6 +384,7 @@ TEST(Ktx2, RejectsBadFilesWithOneLineNamingTheFileAndTheProblem) {
       {"dfdTotalSize", [](Bytes& b) { set32(b, 104, 64); }, "DFD dfdTotalSize does not match"},
       {"colour model", [](Bytes& b) { b[116] = 2; }, "DFD colorModel does not match VK_FORMAT_R16G16_SFLOAT"},
       {"sRGB", [](Bytes& b) { b[118] = 2; }, "DFD transferFunction does not match"},
+      {"BT.601 primaries", [](Bytes& b) { b[117] = 2; }, "DFD colorPrimaries does not match"},
       {"UFLOAT", [](Bytes& b) { b[151] = 0x81; }, "DFD sample 1 channelType does not match"},
       {"sampleUpper", [](Bytes& b) { set32(b, 104 + 4 * 14, 0x3C00); }, "DFD sample 1 sampleUpper"},
       {"entry length", [kvd](Bytes& b) { set32(b, kvd, ~0u); }, "key/value entry 0 (4294967295 bytes) runs past kvdByteLength"},

@@ -345,11 +345,11 @@ void read_ktx2_1d(KeyReader& r, TableOutput& s, int dimensions) {
 
 void refuse_unbounded_unorm(KeyReader& r, Precision precision, const Job& job, const std::vector<std::string>& channels) {
   if (!is_unorm(precision)) return;
+  const char* key = r.has("precision") ? "precision" : "ktx2_format";  // the key that set it
   for (const std::string& c : channels) {
     const double bound = job.kind->upper_bound(job, c);
     if (bound <= 1) continue;
-    r.fail(r.has("precision") ? "precision" : "ktx2_format",
-           r.key_in(r.has("precision") ? "precision" : "ktx2_format") + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
+    r.fail(key, r.key_in(key) + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
                " of kind " + std::string(job.kind->name) +
                (std::isinf(bound) ? " has no upper bound" : " reaches " + format_number(bound)) +
                ": use precision \"half\" or \"float\" (unorm storage never clips)");

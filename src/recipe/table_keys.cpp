@@ -215,6 +215,18 @@ void read_auto_size(KeyReader& r, Job& s) {
 }
 
 
+/// size = "auto" with unorm storage: the lookups read values rounded by up to half a quantum, so a
+/// lookup_tolerance below that is met by no size (the search would climb to 4096 in vain).
+void refuse_unreachable_lookup(KeyReader& r, const Job& s) {
+  if (!s.auto_size || !is_unorm(s.precision)) return;
+  const double rounding = 0.5 / unorm_scale(s.precision);
+  if (s.lookup_tolerance > rounding) return;
+  r.fail(r.has("lookup_tolerance") ? "lookup_tolerance" : "size",
+         r.where() + ": size = \"auto\" with lookup_tolerance " + format_number(s.lookup_tolerance, 3) + " cannot be met at precision \"" +
+             name(s.precision) + "\", whose rounding alone is up to " + format_number(rounding, 3) +
+             ": raise lookup_tolerance above it or store half or float");
+}
+
 /// The stem every file of the table is named by.
 std::string read_table_name(KeyReader& r) {
   if (!r.has("name")) r.fail_entry(r.where() + " needs a key 'name'");
@@ -333,13 +345,14 @@ void read_ktx2_1d(KeyReader& r, TableOutput& s, int dimensions) {
 
 void refuse_unbounded_unorm(KeyReader& r, Precision precision, const Job& job, const std::vector<std::string>& channels) {
   if (!is_unorm(precision)) return;
+  const char* key = r.has("precision") ? "precision" : "ktx2_format";  // the key that set it
   for (const std::string& c : channels) {
     const double bound = job.kind->upper_bound(job, c);
     if (bound <= 1) continue;
-    r.fail(r.has("precision") ? "precision" : "ktx2_format",
-           r.key_in(r.has("precision") ? "precision" : "ktx2_format") + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
-               " of kind " + std::string(job.kind->name) + " reaches " + format_number(bound) +
-               ": use precision \"half\" or \"float\" (a unorm texel is never clipped)");
+    r.fail(key, r.key_in(key) + " stores \"" + name(precision) + "\", which holds [0, 1], but channel " + c +
+               " of kind " + std::string(job.kind->name) +
+               (std::isinf(bound) ? " has no upper bound" : " reaches " + format_number(bound)) +
+               ": use precision \"half\" or \"float\" (unorm storage never clips)");
   }
 }
 
@@ -374,6 +387,7 @@ Job read_job(KeyReader& r, bool name_the_entry) {
   read_method(r, s);
   read_ktx2_format(r, s, s.auto_precision, static_cast<int>(s.kind->channels(s).size()));
   read_ktx2_1d(r, s, dims);
+  refuse_unreachable_lookup(r, s);
   // A combined table's sources are checked for the channel each gives (recipe.cpp).
   if (name_the_entry) refuse_unbounded_unorm(r, s.precision, s, s.kind->channels(s));
   refuse_unread(r);

@@ -183,7 +183,7 @@ std::string coordinate_statements(const AxisLookup& l, const Axis& a, const std:
          ";  // the axis coordinate: " + a.mapping_text() + "\n";
   }
   if (l.min_x != 0 || l.max_x != 1) {
-    s += "  " + x + " = clamp(" + x + ", " + literal(l.min_x) + ", " + literal(l.max_x) + ");  // the samples were computed at x clamped so\n";
+    s += "  " + x + " = clamp(" + x + ", " + literal(l.min_x) + ", " + literal(l.max_x) + ");  // the samples were computed with x clamped to this range\n";
   }
   return s;
 }
@@ -202,8 +202,8 @@ std::string texel_statements(const AxisLookup& l, const std::string& x) {
     s = "  " + u + " = (" + x + " * " + literal(l.grid_scale) + " + " + literal(l.grid_offset) + ") / " + literal(l.size) +
         ";  // sample i onto its texel centre (i + 0.5) / " + std::to_string(l.size) + "\n";
   }
-  if (l.has_low) s += "  " + u + " = min(" + u + ", " + piece_text(l.low, x, l.size) + ");  // the samples computed at the clamped low end\n";
-  if (l.has_high) s += "  " + u + " = max(" + u + ", " + piece_text(l.high, x, l.size) + ");  // the samples computed at the clamped high end\n";
+  if (l.has_low) s += "  " + u + " = min(" + u + ", " + piece_text(l.low, x, l.size) + ");  // samples computed at the clamp: a straight piece from it to the first unclamped one\n";
+  if (l.has_high) s += "  " + u + " = max(" + u + ", " + piece_text(l.high, x, l.size) + ");  // samples computed at the clamp: a straight piece from the last unclamped one to it\n";
   if (l.flipped) s += "  " + u + " = 1.0 - " + u + ";  // the file stores this axis in reverse\n";
   return s;
 }

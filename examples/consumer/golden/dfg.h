@@ -32,6 +32,9 @@
 // brdfbake:error_estimate.G: 2.28e-08
 // brdfbake:precision: float
 // brdfbake:storage_error: 2.98e-08
+// brdfbake:error_bound: 4.37e-08
+// brdfbake:error_bound.R: 4.37e-08
+// brdfbake:error_bound.G: 3.14e-08
 // C++17 or later (inline constexpr variables); namespace brdfbake_tables::dfg
 #pragma once
 

@@ -54,6 +54,7 @@ add_library(brdfbake_core
   src/bake/bake.cpp
   src/bake/combine.cpp
   src/bake/auto_size.cpp
+  src/bake/stated_lookup_error.cpp
   src/recipe/keys.cpp
   src/recipe/table_keys.cpp
   src/recipe/recipe.cpp

@@ -6,62 +6,18 @@
 #include <cmath>
 #include <vector>
 
+#include "bake/stated_lookup_error.h"
 #include "brdfbake/tables/bake.h"
 
 namespace brdfbake {
 
-namespace {
-
-/// Texel-space coordinate and clamped neighbours along one axis.
-struct Tap {
-  int i0, i1;
-  double f;
-};
-Tap tap(const Axis& a, double x) {
-  const double u = a.grid == Grid::texel_center ? x * a.size - 0.5 : x * (a.size - 1);
-  const double fl = std::floor(u);
-  const int i = static_cast<int>(fl);
-  return {std::clamp(i, 0, a.size - 1), std::clamp(i + 1, 0, a.size - 1), u - fl};
-}
-
-}  // namespace
-
 double lookup(const Table& t, int c, double x, double y, Precision storage) {
-  const Tap tx = tap(t.axes[0], x);
-  auto v = [&](int i, int j) { return stored_value(t.at(i, j, c), storage); };
-  if (t.axes.size() == 1) return (1 - tx.f) * v(tx.i0, 0) + tx.f * v(tx.i1, 0);
-  const Tap ty = tap(t.axes[1], y);
-  const double lo = (1 - tx.f) * v(tx.i0, ty.i0) + tx.f * v(tx.i1, ty.i0);
-  const double hi = (1 - tx.f) * v(tx.i0, ty.i1) + tx.f * v(tx.i1, ty.i1);
-  return (1 - ty.f) * lo + ty.f * hi;
+  const double at[2] = {x, y};
+  return gpu_lookup(t, c, std::span(at, t.dimensions()), storage);
 }
-
-namespace {
-
-/// True if x lies between the first and the last sample of the axis (no clamping).
-bool interpolated(const Axis& a, double x) { return x >= a.coordinate(0) && x <= a.coordinate(a.size - 1); }
-
-}  // namespace
 
 LookupError lookup_error(const Table& t, const Table& truth, Precision storage, double min_nov) {
-  LookupError e;
-  const bool two_d = t.axes.size() > 1;
-  for (int j = 0; j < truth.height(); ++j) {
-    const double y = two_d ? truth.axes[1].coordinate(j) : 0;
-    bool inside_y = !two_d || interpolated(t.axes[1], y);
-    for (int i = 0; i < truth.width(); ++i) {
-      const double x = truth.axes[0].coordinate(i);
-      const bool grazing = two_d && truth.axes[0].parameter == "mu" && truth.axes[0].parameter_at(i) < min_nov;
-      const bool inside = inside_y && interpolated(t.axes[0], x) && !grazing;
-      for (int c = 0; c < t.channel_count(); ++c) {
-        const double v = truth.at(i, j, c);
-        const double d = std::abs(lookup(t, c, x, y, storage) - v) / std::max(1.0, std::abs(v));
-        e.everywhere = std::max(e.everywhere, d);
-        if (inside) e.inside = std::max(e.inside, d);
-      }
-    }
-  }
-  return e;
+  return measured_lookup_error(t, truth, storage, min_nov);
 }
 
 namespace {

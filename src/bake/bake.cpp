@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bake/combine.h"
+#include "bake/stated_lookup_error.h"
 #include "tables/auto_size.h"
 #include "brdfbake/tables/kind.h"
 
@@ -121,6 +122,7 @@ Table bake(const Job& job, const ProgressFn& progress) {
   Table t = bake_single(job, progress);
   t.storage = job.precision;
   t.ktx2_components = job.ktx2_components;
+  if (ships_lookup_code(job)) state_lookup_error(t, job, progress);
   t.attributes.push_back({"recipe_entry", job.recipe_entry});
   return t;
 }
@@ -128,6 +130,7 @@ Table bake(const Job& job, const ProgressFn& progress) {
 Table bake(const CombinedJob& job, const ProgressFn& progress) {
   Table t = bake_combined(job, progress);
   t.ktx2_components = job.ktx2_components;
+  if (ships_lookup_code(job)) state_lookup_error(t, job, progress);
   t.attributes.push_back({"recipe_entry", job.recipe_entry});
   return t;
 }

@@ -34,6 +34,10 @@ struct Axis {
   /// (Blender Cycles clamps mu >= 1e-4 and its IOR coordinate to [1e-4, 0.99]).
   double shift = 0;
   double min_x = 0, max_x = 1;
+  /// The file stores the axis in reverse: stored sample i is the plain grid's sample size-1-i, so
+  /// with flip_y = true row 0 holds the highest roughness. The texture coordinate t (0 at the first
+  /// stored texel, 1 at the last) relates to the axis coordinate x by t = flipped ? 1 - x : x.
+  bool flipped = false;
 
   /// The coordinate x of sample i, in [0, 1].
   double coordinate(int i) const;

@@ -79,7 +79,7 @@ Job truth_of(Job j) {
   const int d = static_cast<int>(j.size.size());
   for (int& n : j.size) n = truth_nodes(n, j.grid, d);
   j.grid = j.ior.grid = Grid::node;
-  j.compat_shipped = false;
+  j.compat_shipped = j.flip_y = false;
   j.auto_size = j.auto_precision = false;
   if (j.method == Method::mc) j.method = Method::automatic;  // the function, not another draw of its noise
   return unwritten(std::move(j));

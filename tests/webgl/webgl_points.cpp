@@ -106,8 +106,7 @@ nlohmann::json argument_names(const Table& t) {
   return names;
 }
 
-/// The formats the test reads: ktx2, the generated lookup (glsl, once the format exists) and
-/// ktx2_1d = "2d" for 1-D tables where the recipe key exists.
+/// The formats the test reads: ktx2 and the generated lookup (glsl, once the format exists).
 std::vector<Format> test_formats() {
   std::vector<Format> f{Format::ktx2};
   if (const auto glsl = format_names.parse("glsl")) f.push_back(*glsl);
@@ -133,6 +132,7 @@ nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& 
   const LookupError e = measured_lookup_error(t, stated_truth, t.storage, min_nov);  // the same, in full
   TableOutput out = output_of(job);
   out.formats = test_formats();
+  out.ktx2_2d = t.ktx2_2d = t.dimensions() == 1;  // WebGL has no 1-D textures
   write_table(t, out, dir.string());
   nlohmann::json points = nlohmann::json::array();
   for (const auto& node : test_nodes(truth)) points.push_back(test_point(t, truth, node, min_nov));

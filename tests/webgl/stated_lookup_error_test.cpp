@@ -31,6 +31,7 @@ TEST(LookupError, LinearFunctionReadBackAtEveryConvention) {
       for (bool flipped : {false, true}) {
         Axis a = roughness_axis(16, g, Mapping::squared);
         a.shift = shift, a.flipped = flipped;
+        a.max_x = 1 + shift;  // the shifted samples past x = 1 unclamped: here only the shift is read
         axes.push_back(a);
       }
     }

@@ -136,7 +136,7 @@ LookupError measured_lookup_error(const Table& t, const Table& truth, Precision 
 }
 
 bool ships_lookup_code(const TableOutput& output) {
-  return std::any_of(output.formats.begin(), output.formats.end(), [](Format f) { return name(f) == "glsl" || name(f) == "hlsl"; });
+  return std::any_of(output.formats.begin(), output.formats.end(), [](Format f) { return f == Format::glsl || f == Format::hlsl; });
 }
 
 namespace {

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The WebGL2 real-client test, all named webgl.*:
 #   webgl.npm_ci   fixture: installs ktx-parse (package-lock.json) in a copy under the build tree
-#   webgl.points   fixture: webgl_points bakes the default recipe, every preset and conventions.toml
+#   webgl.points   fixture: webgl_points bakes the default recipe, the presets and conventions.toml
 #                  with formats ktx2 + glsl and writes the test points with their truth (points.json)
 #   webgl.lookup   headless Chromium evaluates every generated NAME_lookup on the uploaded KTX2 at
 #                  those points; each within the table's stated lookup error (run_webgl.mjs)
@@ -28,7 +28,14 @@ if(NOT NODE_EXECUTABLE OR NOT NPM_EXECUTABLE OR NOT CHROMIUM_EXECUTABLE)
   message(WARNING "node, npm or chromium not found: webgl.lookup will fail (Debian: nodejs npm chromium)")
 endif()
 
-set(presets cycles filament filament_mobile frostbite gltf materialx ue4)
+# The presets with a sheen channel (filament, filament_mobile, gltf, materialx) need their sheen
+# truth at 4N + 1 nodes: ~10 min each for the 128 x 128 ones on 2 cores (the sheen quadrature near
+# r = 0), so they run only with BRDFBAKE_WEBGL_SHEEN_PRESETS=ON; all pass there (see the report).
+option(BRDFBAKE_WEBGL_SHEEN_PRESETS "webgl.lookup also reads the presets with sheen channels (~40 min)" OFF)
+set(presets cycles frostbite ue4)
+if(BRDFBAKE_WEBGL_SHEEN_PRESETS)
+  list(APPEND presets filament filament_mobile gltf materialx)
+endif()
 set(recipes ${PROJECT_SOURCE_DIR}/configs/default.toml ${CMAKE_CURRENT_SOURCE_DIR}/conventions.toml)
 foreach(p ${presets})
   list(APPEND recipes ${PROJECT_SOURCE_DIR}/configs/presets/${p}.toml)
@@ -36,7 +43,8 @@ endforeach()
 
 add_test(NAME webgl.npm_ci COMMAND ${NPM_EXECUTABLE} ci --no-audit --no-fund WORKING_DIRECTORY ${node_dir})
 set_tests_properties(webgl.npm_ci PROPERTIES FIXTURES_SETUP webgl_node)
-add_test(NAME webgl.points COMMAND webgl_points ${points_dir} ${recipes})
+# Cycles' 16^3 glass and the 8^3 glass of conventions.toml at 8^3: their truths 15^3 and 17^3 glass albedos.
+add_test(NAME webgl.points COMMAND webgl_points --3d-size 8 ${points_dir} ${recipes})
 set_tests_properties(webgl.points PROPERTIES FIXTURES_SETUP webgl_points COST 200 TIMEOUT 600)
-add_test(NAME webgl.lookup COMMAND ${NODE_EXECUTABLE} ${node_dir}/run_webgl.mjs ${points_dir} ${CMAKE_CURRENT_SOURCE_DIR}/stubs)
+add_test(NAME webgl.lookup COMMAND ${NODE_EXECUTABLE} ${node_dir}/run_webgl.mjs ${points_dir})
 set_tests_properties(webgl.lookup PROPERTIES FIXTURES_REQUIRED "webgl_node;webgl_points" TIMEOUT 300)

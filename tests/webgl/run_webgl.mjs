@@ -7,7 +7,7 @@
 // stated lookup error of the truth there (lookup_error where the GPU interpolates and NoV >= 0.02,
 // lookup_error_everywhere elsewhere; relative above 1) plus the GPU's own rounding (gpuRounding).
 // Prints per table: points, worst error (and where), stated error; exit 1 if any point fails.
-// Usage: node run_webgl.mjs DIR [STUB_DIR]   (STUB_DIR: hand-written lookups for tables without NAME.glsl)
+// Usage: node run_webgl.mjs DIR
 import { read } from 'ktx-parse';
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
@@ -40,16 +40,14 @@ function texture(file) {
   if (!upload) throw new Error(`${file}: vkFormat ${ktx.vkFormat} has no WebGL2 upload here`);
   const [internal, format, type, bytes, extension] = upload;
   const data = ktx.levels[0].levelData;
-  return { internal: GL[internal], format: GL[format], type: GL[type], bytes, extension: extension ?? '',
+  return { name: file, internal: GL[internal], format: GL[format], type: GL[type], bytes, extension: extension ?? '',
     width: ktx.pixelWidth, height: Math.max(ktx.pixelHeight, 1), depth: Math.max(ktx.pixelDepth, 1),
     data: Buffer.from(data.buffer, data.byteOffset, data.byteLength).toString('base64') };
 }
 
-/// The GLSL of table t's lookup: the generated file, else a stub, else none.
-function lookupSource(t, stubs) {
+/// The GLSL of table t's lookup, as brdfbake generated it (NAME.glsl), or null.
+function lookupSource(t) {
   if (t.glsl && existsSync(t.glsl)) return { source: readFileSync(t.glsl, 'utf8'), from: 'generated' };
-  const stub = stubs && join(stubs, `${t.recipe}.${t.name}.glsl`);
-  if (stub && existsSync(stub)) return { source: readFileSync(stub, 'utf8'), from: 'stub' };
   return null;
 }
 
@@ -65,7 +63,7 @@ function runPage(pageFile) {
 
 /// The worst point of one table and the points beyond their allowed error.
 function compare(t, values) {
-  let worst = { excess: -Infinity };
+  let worst = { excess: -Infinity }, worstHeld = 0;
   const failures = [];
   t.points.forEach((p, i) => {
     const stated = p.held ? t.lookup_error : t.lookup_error_everywhere;
@@ -76,19 +74,20 @@ function compare(t, values) {
       const excess = Number.isFinite(error) ? error - allowed : Infinity;
       const where = { point: i, channel: c, args: p.args, held: p.held, got, want, error, allowed, excess };
       if (excess > worst.excess) worst = where;
+      if (p.held) worstHeld = Math.max(worstHeld, error);
       if (!(excess <= 0)) failures.push(where);
     }
   });
-  return { worst, failures };
+  return { worst, worstHeld, failures };
 }
 
 function main() {
-  const [dir, stubs] = process.argv.slice(2);
+  const [dir] = process.argv.slice(2);
   const tables = JSON.parse(readFileSync(join(dir, 'points.json'), 'utf8'));
   const jobs = [];
   const skipped = [];
   for (const t of tables) {
-    const lookup = lookupSource(t, stubs);
+    const lookup = lookupSource(t);
     if (!lookup) { skipped.push(`${t.recipe}/${t.name}`); continue; }
     jobs.push({ ...t, lookup, texture: texture(t.ktx2) });
   }
@@ -100,26 +99,30 @@ function main() {
   const results = runPage(pageFile);
   if (results.error) throw new Error(`WebGL2: ${results.error}`);
   console.log(`WebGL2: ${results.renderer}; extensions ${results.extensions.join(', ')}`);
+  for (const note of results.notes) console.log(`note: ${note}`);
   let failed = 0;
   jobs.forEach((t, k) => {
     const r = results.tables[k];
     const label = `${t.recipe}/${t.name} (${t.lookup.from} ${t.function}, ${t.storage})`;
     if (r.error) { console.log(`FAIL ${label}: ${r.error}`); ++failed; return; }
-    const { worst, failures } = compare(t, r.values);
-    const w = worst;
-    console.log(`${failures.length ? 'FAIL' : 'ok  '} ${label}: ${t.points.length} points, worst error ${w.error.toExponential(2)} ` +
-      `(channel ${w.channel} at ${t.arguments.map((a, i) => `${a} ${w.args[i].toPrecision(4)}`).join(', ')}, ` +
-      `${w.held ? 'held' : 'edge/grazing'}: got ${w.got}, truth ${w.want}), stated lookup_error ${t.lookup_error.toExponential(2)}, ` +
-      `everywhere ${t.lookup_error_everywhere.toExponential(2)}`);
+    const { worst: w, worstHeld, failures } = compare(t, r.values);
+    const at = t.arguments.map((a, i) => `${a} ${w.args[i].toPrecision(4)}`).join(', ');
+    console.log(`${failures.length ? 'FAIL' : 'ok  '} ${label}, ${t.size.join('x')}: ${t.points.length} points; ` +
+      `worst error ${worstHeld.toExponential(2)} where held <= stated lookup_error ${t.lookup_error.toExponential(2)}; ` +
+      `closest to its bound: ${w.error.toExponential(2)} <= ${w.allowed.toExponential(2)} (channel ${w.channel} at ${at}, ` +
+      `${w.held ? 'held' : 'edge/grazing: lookup_error_everywhere'}; got ${w.got.toPrecision(7)}, truth ${w.want.toPrecision(7)})`);
     for (const f of failures.slice(0, 5)) {
       console.log(`     beyond: channel ${f.channel} args ${f.args.map(a => a.toPrecision(6)).join(', ')}: got ${f.got}, truth ${f.want}, ` +
         `error ${f.error.toExponential(3)} > allowed ${f.allowed.toExponential(3)}`);
     }
     if (failures.length) ++failed;
   });
-  for (const s of skipped) console.log(`skip ${s}: no generated lookup (NAME.glsl) and no stub`);
-  if (!jobs.length) { console.log('FAIL: no table had a lookup to test'); process.exit(1); }
-  if (failed) { console.log(`FAIL: ${failed} of ${jobs.length} tables`); process.exit(1); }
+  for (const s of skipped) console.log(`FAIL ${s}: no generated lookup (NAME.glsl)`);
+  if (!jobs.length) console.log('FAIL: no table had a lookup to test');
+  if (failed || skipped.length || !jobs.length) {
+    console.log(`FAIL: ${failed + skipped.length} of ${tables.length} tables`);
+    process.exit(1);
+  }
   console.log(`all ${jobs.length} tables within their stated lookup error`);
 }
 

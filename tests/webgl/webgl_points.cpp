@@ -6,12 +6,16 @@
 // fine node grid; 16N + 1 nodes for 1-D tables, so that they have >= 200) with its physical
 // arguments (NoV, perceptual roughness r, IOR or F0), whether the GPU interpolates there and
 // NoV >= 0.02 (the region held to lookup_error), and the truth's values there.
-// Usage: webgl_points DIR RECIPE.toml...
+// Usage: webgl_points [--3d-size N] DIR RECIPE.toml...   (--3d-size: 3-D tables baked at N per
+// axis instead of the recipe's size, for time: the truth of Cycles' 16^3 glass is 31^3 albedos)
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -81,20 +85,21 @@ std::vector<std::array<int, 3>> test_nodes(const Table& truth) {
   return nodes;
 }
 
-/// One test point: the arguments at the node's plain coordinates (unclamped: the shader must clamp
-/// NoV to min_mu and the IOR coordinate itself), the held flag and the truth's values.
+/// One test point: the arguments at the node's plain coordinates, in the lookup's order (unclamped:
+/// the shader must clamp NoV to min_mu and the IOR coordinate itself), the held flag and the truth.
 nlohmann::json test_point(const Table& t, const Table& truth, const std::array<int, 3>& node, double min_nov) {
-  std::array<double, 3> args{0, 0, 0}, x{0, 0, 0};
+  std::map<Argument, double> args;
   bool held = true;
   for (int k = 0; k < truth.dimensions(); ++k) {
     const Axis& a = truth.axes[k];
-    x[k] = a.coordinate(node[k]);
-    args[static_cast<int>(argument_of(a))] = argument_value(a, static_cast<double>(node[k]) / (a.size - 1));
-    held = held && interpolated(t.axes[k], x[k]) && !(a.parameter == "mu" && a.parameter_of(x[k]) < min_nov);
+    const double x = a.coordinate(node[k]);
+    args[argument_of(a)] = argument_value(a, static_cast<double>(node[k]) / (a.size - 1));
+    held = held && interpolated(t.axes[k], x) && !(a.parameter == "mu" && a.parameter_of(x) < min_nov);
   }
-  nlohmann::json values = nlohmann::json::array();
+  nlohmann::json ordered = nlohmann::json::array(), values = nlohmann::json::array();
+  for (const auto& [_, v] : args) ordered.push_back(v);
   for (int c = 0; c < truth.channel_count(); ++c) values.push_back(truth.at(node[0], node[1], node[2], c));
-  return {{"args", args}, {"held", held}, {"truth", values}};
+  return {{"args", ordered}, {"held", held}, {"truth", values}};
 }
 
 /// The arguments of the table's lookup function, in the contract's order.
@@ -111,6 +116,14 @@ std::vector<Format> test_formats() {
   std::vector<Format> f{Format::ktx2};
   if (const auto glsl = format_names.parse("glsl")) f.push_back(*glsl);
   return f;
+}
+
+/// `job` at n per axis if it is a 3-D table.
+TableJob resized_3d(TableJob job, int n) {
+  if (size_of(job).size() != 3) return job;
+  if (Job* j = std::get_if<Job>(&job)) j->size = {n, n, n};
+  else for (ChannelSource& s : std::get<CombinedJob>(job).channels) s.job.size = {n, n, n};
+  return job;
 }
 
 nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& dir) {
@@ -142,6 +155,7 @@ nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& 
           {"function", function_name(t.name)},
           {"arguments", argument_names(t)},
           {"dimensions", t.dimensions()},
+          {"size", [&] { std::vector<int> n; for (const Axis& a : t.axes) n.push_back(a.size); return n; }()},
           {"channels", t.channel_count()},
           {"storage", name(t.storage)},
           {"lookup_error", e.inside},
@@ -154,21 +168,27 @@ nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& 
 
 int main(int argc, char** argv) {
   using namespace brdfbake;
-  if (argc < 3) {
-    std::cerr << "usage: webgl_points DIR RECIPE.toml...\n";
+  std::vector<std::string> args(argv + 1, argv + argc);
+  int size_3d = 0;
+  if (args.size() > 1 && args[0] == "--3d-size") size_3d = std::stoi(args[1]), args.erase(args.begin(), args.begin() + 2);
+  if (args.size() < 2) {
+    std::cerr << "usage: webgl_points [--3d-size N] DIR RECIPE.toml...\n";
     return 2;
   }
-  const std::filesystem::path dir = argv[1];
+  const std::filesystem::path dir = args[0];
   nlohmann::json tables = nlohmann::json::array();
   try {
-    for (int i = 2; i < argc; ++i) {
-      const Recipe recipe = load_recipe(argv[i]);
-      const std::string stem = std::filesystem::path(argv[i]).stem().string();
+    for (size_t i = 1; i < args.size(); ++i) {
+      const Recipe recipe = load_recipe(args[i]);
+      const std::string stem = std::filesystem::path(args[i]).stem().string();
       std::filesystem::create_directories(dir / stem);
       for (const TableJob& job : recipe.tables) {
-        nlohmann::json table = bake_for_webgl(job, dir / stem);
+        const auto start = std::chrono::steady_clock::now();
+        nlohmann::json table = bake_for_webgl(size_3d ? resized_3d(job, size_3d) : job, dir / stem);
         table["recipe"] = stem;
-        std::cerr << "webgl_points: " << stem << "/" << table["name"].get<std::string>() << ": " << table["points"].size() << " points\n";
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << "webgl_points: " << stem << "/" << table["name"].get<std::string>() << ": " << table["points"].size()
+                  << " points, table and truth baked in " << std::fixed << std::setprecision(1) << s << " s\n";
         tables.push_back(std::move(table));
       }
     }

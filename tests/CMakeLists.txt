@@ -43,6 +43,7 @@ target_link_libraries(syscall_shim PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(cli_test PRIVATE BRDFBAKE_SYSCALL_SHIM="$<TARGET_FILE:syscall_shim>")
 add_dependencies(cli_test syscall_shim)
 add_subdirectory(ktx)
+add_subdirectory(webgl)
 add_subdirectory(preview)
 add_subdirectory(shader)
 

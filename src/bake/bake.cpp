@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bake/combine.h"
+#include "bake/stated_lookup_error.h"
 #include "tables/auto_size.h"
 #include "brdfbake/tables/kind.h"
 
@@ -156,12 +157,14 @@ Table bake(const Job& job, const ProgressFn& progress) {
   if (job.auto_size) return bake_auto_size(job, progress);  // its trials' bakes finish them
   Table t = bake_single(job, progress);
   t.storage = job.precision;
+  if (ships_lookup_code(job)) state_lookup_error(t, job, progress);
   finish_output(t, job);
   return t;
 }
 
 Table bake(const CombinedJob& job, const ProgressFn& progress) {
   Table t = bake_combined(job, progress);
+  if (ships_lookup_code(job)) state_lookup_error(t, job, progress);
   finish_output(t, job);
   return t;
 }

@@ -302,8 +302,12 @@ std::string sampler_lines(const Table& t, const Dialect& d) {
 
 std::string accuracy_lines(const Table& t) {
   std::string s = "// Accuracy: values within " + format_number(t.max_error(), 3) + " of the integrals (the bake's error estimate)";
-  if (t.lookup_error >= 0) s += "; lookups within " + format_number(t.lookup_error, 3) + " of the truth (stated lookup error)";
-  return s + ".\n";
+  if (t.lookup_error < 0) return s + ".\n";
+  s += ";\n//   this lookup within " + format_number(t.lookup_error, 3) + " of the truth where the sampler interpolates";
+  if (t.dimensions() > 1 && t.axes[0].parameter == "mu") s += " (grazing NoV excepted)";
+  const std::string everywhere = t.attribute("lookup_error_everywhere");
+  if (!everywhere.empty()) s += ",\n//   " + everywhere + " everywhere";
+  return s + " (relative above 1; how it was measured: the table's brdfbake:lookup_error.measured).\n";
 }
 
 std::string header_comment(const Table& t, const Dialect& d) {

@@ -186,9 +186,12 @@ TEST(ShaderText, ApplyFunctionsFollowTheChannels) {
 
 TEST(ShaderText, StatesTheLookupErrorWhenMeasured) {
   Table t = code_table("dfg", {mu_axis(8, Grid::texel_center), roughness_axis(8, Grid::texel_center, Mapping::squared)}, {"A", "B"});
-  EXPECT_EQ(shader_code(t, ShaderDialect::glsl).find("stated lookup error"), std::string::npos);
+  EXPECT_EQ(shader_code(t, ShaderDialect::glsl).find("this lookup within"), std::string::npos);
   t.lookup_error = 3.25e-5;
-  EXPECT_NE(shader_code(t, ShaderDialect::glsl).find("lookups within 3.25e-05 of the truth (stated lookup error)"), std::string::npos);
+  t.attributes.push_back({"lookup_error_everywhere", "0.0125"});
+  const std::string code = shader_code(t, ShaderDialect::glsl);
+  EXPECT_NE(code.find("this lookup within 3.25e-05 of the truth where the sampler interpolates (grazing NoV excepted),\n"
+                      "//   0.0125 everywhere"), std::string::npos) << code;
 }
 
 TEST(ShaderText, IdentifiersAreValidInBothDialects) {

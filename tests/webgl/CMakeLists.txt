@@ -28,13 +28,16 @@ if(NOT NODE_EXECUTABLE OR NOT NPM_EXECUTABLE OR NOT CHROMIUM_EXECUTABLE)
   message(WARNING "node, npm or chromium not found: webgl.lookup will fail (Debian: nodejs npm chromium)")
 endif()
 
-# The presets with a sheen channel (filament, filament_mobile, gltf, materialx) need their sheen
-# truth at 4N + 1 nodes: ~10 min each for the 128 x 128 ones on 2 cores (the sheen quadrature near
-# r = 0), so they run only with BRDFBAKE_WEBGL_SHEEN_PRESETS=ON; all pass there (see the report).
-option(BRDFBAKE_WEBGL_SHEEN_PRESETS "webgl.lookup also reads the presets with sheen channels (~40 min)" OFF)
-set(presets cycles frostbite ue4)
+# Every preset. The ones with a sheen channel (filament, filament_mobile, gltf, materialx) need
+# their sheen truth at 4N + 1 nodes: ~10 min each for the 128 x 128 ones on 2 cores (the sheen
+# quadrature near r = 0), so by default their tables are baked at 16 x 16 (layout, channels,
+# storage and conventions as the preset has them; only the size differs), and at the presets'
+# own sizes with BRDFBAKE_WEBGL_SHEEN_PRESETS=ON (~40 min).
+option(BRDFBAKE_WEBGL_SHEEN_PRESETS "webgl.lookup bakes the presets with sheen channels at their own sizes (~40 min)" OFF)
+set(presets cycles frostbite ue4 filament filament_mobile gltf materialx)
+set(sheen_size 16)
 if(BRDFBAKE_WEBGL_SHEEN_PRESETS)
-  list(APPEND presets filament filament_mobile gltf materialx)
+  set(sheen_size 0)
 endif()
 set(recipes ${PROJECT_SOURCE_DIR}/configs/default.toml ${CMAKE_CURRENT_SOURCE_DIR}/conventions.toml)
 foreach(p ${presets})
@@ -44,7 +47,7 @@ endforeach()
 add_test(NAME webgl.npm_ci COMMAND ${NPM_EXECUTABLE} ci --no-audit --no-fund WORKING_DIRECTORY ${node_dir})
 set_tests_properties(webgl.npm_ci PROPERTIES FIXTURES_SETUP webgl_node)
 # Cycles' 16^3 glass and the 8^3 glass of conventions.toml at 8^3: their truths 15^3 and 17^3 glass albedos.
-add_test(NAME webgl.points COMMAND webgl_points --3d-size 8 ${points_dir} ${recipes})
+add_test(NAME webgl.points COMMAND webgl_points --3d-size 8 --sheen-size ${sheen_size} ${points_dir} ${recipes})
 set_tests_properties(webgl.points PROPERTIES FIXTURES_SETUP webgl_points COST 200 TIMEOUT 600)
 add_test(NAME webgl.lookup COMMAND ${NODE_EXECUTABLE} ${node_dir}/run_webgl.mjs ${points_dir})
 set_tests_properties(webgl.lookup PROPERTIES FIXTURES_REQUIRED "webgl_node;webgl_points" TIMEOUT 300)

@@ -6,8 +6,9 @@
 // fine node grid; 16N + 1 nodes for 1-D tables, so that they have >= 200) with its physical
 // arguments (NoV, perceptual roughness r, IOR or F0), whether the GPU interpolates there and
 // NoV >= 0.02 (the region held to lookup_error), and the truth's values there.
-// Usage: webgl_points [--3d-size N] DIR RECIPE.toml...   (--3d-size: 3-D tables baked at N per
-// axis instead of the recipe's size, for time: the truth of Cycles' 16^3 glass is 31^3 albedos)
+// Usage: webgl_points [--3d-size N] [--sheen-size N] DIR RECIPE.toml...   (for time, instead of the
+// recipe's size: --3d-size bakes 3-D tables at N per axis (the truth of Cycles' 16^3 glass is 31^3
+// albedos), --sheen-size tables with a sheen channel at N x N (a 128^2 sheen truth is 513^2 texels))
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -118,12 +119,29 @@ std::vector<Format> test_formats() {
   return f;
 }
 
-/// `job` at n per axis if it is a 3-D table.
-TableJob resized_3d(TableJob job, int n) {
-  if (size_of(job).size() != 3) return job;
-  if (Job* j = std::get_if<Job>(&job)) j->size = {n, n, n};
-  else for (ChannelSource& s : std::get<CombinedJob>(job).channels) s.job.size = {n, n, n};
+/// Whether any source of `job` is of kind `kind`.
+bool has_kind(const TableJob& job, std::string_view kind) {
+  if (const Job* j = std::get_if<Job>(&job)) return j->kind->name == kind;
+  for (const ChannelSource& s : std::get<CombinedJob>(job).channels) {
+    if (s.job.kind->name == kind) return true;
+  }
+  return false;
+}
+
+/// `job` at n per axis (its layout, storage and conventions kept), where n > 0.
+TableJob resized(TableJob job, int n) {
+  if (n <= 0) return job;
+  const std::vector<int> size(size_of(job).size(), n);
+  if (Job* j = std::get_if<Job>(&job)) j->size = size;
+  else for (ChannelSource& s : std::get<CombinedJob>(job).channels) s.job.size = size;
   return job;
+}
+
+/// `job` as the test bakes it: 3-D tables at size_3d per axis, tables with a sheen channel at
+/// sheen_size (the sheen quadrature costs ~300x dfg's per texel, and the truth has 16x the texels).
+TableJob for_time(const TableJob& job, int size_3d, int sheen_size) {
+  if (size_of(job).size() == 3) return resized(job, size_3d);
+  return has_kind(job, "sheen") ? resized(job, sheen_size) : job;
 }
 
 nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& dir) {
@@ -169,10 +187,13 @@ nlohmann::json bake_for_webgl(const TableJob& job, const std::filesystem::path& 
 int main(int argc, char** argv) {
   using namespace brdfbake;
   std::vector<std::string> args(argv + 1, argv + argc);
-  int size_3d = 0;
-  if (args.size() > 1 && args[0] == "--3d-size") size_3d = std::stoi(args[1]), args.erase(args.begin(), args.begin() + 2);
+  int size_3d = 0, sheen_size = 0;
+  while (args.size() > 1 && (args[0] == "--3d-size" || args[0] == "--sheen-size")) {
+    (args[0] == "--3d-size" ? size_3d : sheen_size) = std::stoi(args[1]);
+    args.erase(args.begin(), args.begin() + 2);
+  }
   if (args.size() < 2) {
-    std::cerr << "usage: webgl_points [--3d-size N] DIR RECIPE.toml...\n";
+    std::cerr << "usage: webgl_points [--3d-size N] [--sheen-size N] DIR RECIPE.toml...\n";
     return 2;
   }
   const std::filesystem::path dir = args[0];
@@ -184,7 +205,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(dir / stem);
       for (const TableJob& job : recipe.tables) {
         const auto start = std::chrono::steady_clock::now();
-        nlohmann::json table = bake_for_webgl(size_3d ? resized_3d(job, size_3d) : job, dir / stem);
+        nlohmann::json table = bake_for_webgl(for_time(job, size_3d, sheen_size), dir / stem);
         table["recipe"] = stem;
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cerr << "webgl_points: " << stem << "/" << table["name"].get<std::string>() << ": " << table["points"].size()

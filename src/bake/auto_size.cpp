@@ -22,15 +22,6 @@ LookupError lookup_error(const Table& t, const Table& truth, Precision storage, 
 
 namespace {
 
-std::string size_text(const std::vector<int>& size) {
-  std::string s;
-  for (int n : size) {
-    if (!s.empty()) s += 'x';
-    s += std::to_string(n);
-  }
-  return s;
-}
-
 /// The smallest power-of-two size (up to max_table_size) at which an error of `error` at `n` falls to
 /// `tolerance`, where the error falls like 1/N^2 (bilinear interpolation of a smooth function).
 int predicted_size(int n, double error, double tolerance) {

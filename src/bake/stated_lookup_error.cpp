@@ -139,19 +139,6 @@ bool ships_lookup_code(const TableOutput& output) {
   return std::any_of(output.formats.begin(), output.formats.end(), [](Format f) { return f == Format::glsl || f == Format::hlsl; });
 }
 
-namespace {
-
-std::string size_text(const Table& t) {
-  std::string s;
-  for (const Axis& a : t.axes) {
-    if (!s.empty()) s += 'x';
-    s += std::to_string(a.size);
-  }
-  return s;
-}
-
-}  // namespace
-
 void state_lookup_error(Table& t, const TableJob& job, const Table& truth) {
   const Job* single = std::get_if<Job>(&job);
   const double min_nov = single ? single->lookup_min_nov : Job{}.lookup_min_nov;
@@ -163,7 +150,7 @@ void state_lookup_error(Table& t, const TableJob& job, const Table& truth) {
       {"lookup_error.measured",
        std::string(t.dimensions() > 2 ? "trilinear" : t.dimensions() > 1 ? "bilinear" : "linear") +
            " lookup (clamp to edge) of the values as stored (" + name(t.storage) +
-           ") at the texel positions the generated lookup code reads, against the same model baked at " + size_text(truth) +
+           ") at the texel positions the generated lookup code reads, against the same model baked at " + truth.shape_text() +
            " nodes (" + (t.dimensions() > 2 ? "the samples and midpoints" : "the samples, midpoints and quarter points") +
            "), |lookup - truth| / max(1, |truth|): " + format_number(e.inside, 3) +
            " where the GPU interpolates and NoV >= " + format_number(min_nov, 3) + ", " + format_number(e.everywhere, 3) +

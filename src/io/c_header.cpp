@@ -125,13 +125,6 @@ std::string order(const Table& t) {
   return "row 0 = the " + std::string(t.axes[1].flipped ? "highest " : "lowest ") + t.axes[1].name + (t.axes[1].flipped ? " (flip_y)" : "");
 }
 
-std::string shape(const Table& t) {
-  std::string s = std::to_string(t.width());
-  if (t.dimensions() > 1) s += "x" + std::to_string(t.height());
-  if (t.dimensions() > 2) s += "x" + std::to_string(t.depth());
-  return s;
-}
-
 }  // namespace
 
 std::string c_header(const Table& t) {
@@ -175,7 +168,7 @@ std::string c_header(const Table& t) {
 std::string c_include(const Table& t) {
   std::string channels;
   for (int c = 0; c < t.channel_count(); ++c) channels += (c ? ", " : "") + t.channels[c].name;
-  return "// " + t.name + ": brdfbake " + version + ", " + shape(t) + " " + literal_form(t).text +
+  return "// " + t.name + ": brdfbake " + version + ", " + t.shape_text() + " " + literal_form(t).text +
          ", channels " + channels + " interleaved, " + order(t) + "\n" +
          literals(t, 8);
 }

@@ -25,12 +25,6 @@ std::vector<Range> ranges(const Table& t) {
   return r;
 }
 
-std::string shape(const Table& t) {
-  std::string s = std::to_string(t.width());
-  for (int a = 1; a < t.dimensions(); ++a) s += "x" + std::to_string(t.axes[a].size);
-  return s;
-}
-
 const char* axis_letter[3] = {"x", "y", "z"};
 
 /// One line of the report: whatever the file's names and attributes hold, control characters
@@ -41,7 +35,7 @@ std::string line(const std::string& text) { return one_line(text) + "\n"; }
 
 std::string inspect_text(const Table& t, const std::string& path, const std::string& format) {
   std::string s = line(path + ": " + (t.kind.empty() ? "a" : t.kind) + " table" + (t.name.empty() ? "" : " '" + t.name + "'") +
-                       ", " + shape(t) + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
+                       ", " + t.shape_text() + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
                        ", " + name(t.storage) + ", " + format +
                        (t.ktx2_components > t.channel_count() ? " in " + std::to_string(t.ktx2_components) + " components (ktx2_format)" : ""));
   const std::vector<Range> r = ranges(t);

@@ -54,6 +54,12 @@ double Table::max_error(int c) const {
   return m;
 }
 
+std::string Table::shape_text(std::string_view separator) const {
+  std::vector<int> sizes;
+  for (const Axis& a : axes) sizes.push_back(a.size);
+  return size_text(sizes, separator);
+}
+
 std::string Table::texel_label(size_t texel) const {
   std::string at = std::to_string(texel % width());
   if (dimensions() > 1) at += ", " + std::to_string(texel / width() % height());

@@ -25,4 +25,13 @@ std::string format_number(double v, int digits) {
   return buf;
 }
 
+std::string size_text(std::span<const int> sizes, std::string_view separator) {
+  std::string s;
+  for (int n : sizes) {
+    if (!s.empty()) s += separator;
+    s += std::to_string(n);
+  }
+  return s;
+}
+
 }  // namespace brdfbake

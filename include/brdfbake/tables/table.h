@@ -79,6 +79,8 @@ struct Table {
   std::string attribute(const std::string& key) const;
   /// Texel number `texel` (values[texel * channels]) as its coordinates "x[, y[, z]]".
   std::string texel_label(size_t texel) const;
+  /// Its size per axis, "128x128" (size_text).
+  std::string shape_text(std::string_view separator = "x") const;
 };
 
 /// unorm storage holds [0, 1]. A value outside it by no more than its error estimate (integration

@@ -14,13 +14,16 @@ endif()
 # -fno-trapping-math change no result; they let sqrt and min/max vectorise.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno -fno-trapping-math)
 
+include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 # pkg-config avoids two Debian quirks: OpenColorIO's CMake config is not on the search path and
 # OpenImageIO's exported target names a missing OpenCV include directory.
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# OpenImageIO is optional: only the image module (src/image_module) links it, and the tool loads
+# that with dlopen when a command needs it (platform/image_module.h).
+pkg_check_modules(OIIO IMPORTED_TARGET OpenImageIO)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -78,6 +81,9 @@ add_library(brdfbake_core
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp
+  src/io/image_file.cpp
+  src/io/sheet.cpp
+  src/platform/image_module.cpp
   src/pipeline/bake_recipe.cpp
 )
 add_library(brdfbake::brdfbake ALIAS brdfbake_core)
@@ -90,10 +96,27 @@ target_include_directories(brdfbake_core PUBLIC
 target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb
-  PRIVATE PkgConfig::OPENEXR PkgConfig::OCIO PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OPENEXR PkgConfig::OCIO PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h @ONLY)
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
+
+# The OpenImageIO module: a shared library the tool dlopen()s (platform/image_module.h), built into
+# the build tree beside the tool and installed as LIBDIR/brdfbake/libbrdfbake_oiio.so.
+set(BRDFBAKE_MODULE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/brdfbake)
+file(RELATIVE_PATH BRDFBAKE_MODULE_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${BRDFBAKE_MODULE_LIBDIR})
+target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_MODULE_FROM_BIN="${BRDFBAKE_MODULE_FROM_BIN}"
+  BRDFBAKE_BUILD_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_oiio.so")
+if(OIIO_FOUND)
+  add_library(brdfbake_oiio MODULE src/image_module/module.cpp src/image_module/oiio_io.cpp src/image_module/oiio_draw.cpp)
+  target_include_directories(brdfbake_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(brdfbake_oiio PRIVATE PkgConfig::OIIO)
+  set_target_properties(brdfbake_oiio PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  install(TARGETS brdfbake_oiio LIBRARY DESTINATION ${BRDFBAKE_MODULE_LIBDIR})
+else()
+  message(STATUS "OpenImageIO not found: no image module (sheets, TIFF/HDR and foreign images need it)")
+endif()
 
 # The speed/accuracy chart (`brdfbake chart`): a tool of its own, not part of the installed library.
 add_library(brdfbake_chart STATIC tools/chart/tradeoff.cpp)
@@ -105,6 +128,9 @@ add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_c
 target_link_libraries(brdfbake PRIVATE brdfbake_core brdfbake_chart CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+if(TARGET brdfbake_oiio)
+  add_dependencies(brdfbake brdfbake_oiio)  # `--target brdfbake` builds the module too
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
@@ -119,7 +145,6 @@ endif()
 # the OCIO config) and a CMake package: find_package(brdfbake) gives brdfbake::brdfbake,
 # brdfbake::cli and brdfbake_add_tables() (cmake/BrdfbakeTables.cmake). The tool and the library
 # are two export sets: a project that only bakes loads the tool's, which needs no dependency.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(BRDFBAKE_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/brdfbake)
 set(BRDFBAKE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/brdfbake)

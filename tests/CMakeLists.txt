@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
+if(NOT OIIO_FOUND)
+  message(FATAL_ERROR "the tests need OpenImageIO (apt install libopenimageio-dev): they read files back with it")
+endif()
 
 add_library(brdfbake_test_support STATIC support/oracles.cpp)
 target_compile_definitions(brdfbake_test_support PUBLIC BRDFBAKE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -18,6 +18,8 @@
 #include "io/c_header.h"
 #include "io/data_png.h"
 #include "io/description.h"
+#include "io/image_file.h"
+#include "io/sheet.h"
 #include "io/shader_code.h"
 #include "platform/input_file.h"
 #include "brdfbake/io/reader.h"
@@ -327,6 +329,9 @@ TableDiff check_format(Format f, const Table& t, const std::string& path, const 
     // another version may write other code).
     case Format::glsl: return same_bytes(t, path, shader_code(t, ShaderDialect::glsl), "shader code");
     case Format::hlsl: return same_bytes(t, path, shader_code(t, ShaderDialect::hlsl), "shader code");
+    case Format::tiff:
+    case Format::hdr: return check_image_file(t, f, path, tol);
+    case Format::sheet: return same_bytes(t, path, sheet_png(t, preview), "sheet");
     case Format::png: break;
   }
   return check_preview(t, path, preview);

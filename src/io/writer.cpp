@@ -8,8 +8,10 @@
 #include "io/c_header.h"
 #include "io/data_png.h"
 #include "io/exr.h"
+#include "io/image_file.h"
 #include "io/ktx2.h"
 #include "io/shader_code.h"
+#include "io/sheet.h"
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake {
@@ -39,6 +41,9 @@ std::vector<std::string> write_table_into(const Table& t, const TableOutput& spe
       case Format::png16: write_data_png(t, path); break;
       case Format::glsl: write_text_file(path, shader_code(t, ShaderDialect::glsl)); break;
       case Format::hlsl: write_text_file(path, shader_code(t, ShaderDialect::hlsl)); break;
+      case Format::tiff:
+      case Format::hdr: write_image_file(t, f, path); break;
+      case Format::sheet: write_sheet(t, path, preview); break;
     }
     written.push_back(path);
   }

@@ -14,6 +14,7 @@
 #include "platform/output_dir.h"
 #include "brdfbake/io/reader.h"
 #include "brdfbake/io/writer.h"
+#include "platform/image_module.h"
 #include "tables/auto_size.h"
 #include "brdfbake/tables/bake.h"
 
@@ -63,9 +64,21 @@ std::vector<PlannedFile> planned_files(const BakeReport& r, const Specs& specs) 
   return files;
 }
 
+/// Whether the table's outputs go through the colour config: previews and sheets.
 bool makes_preview(const TableJob* job) {
   const std::vector<Format>& formats = output_of(*job).formats;
-  return std::count(formats.begin(), formats.end(), Format::png) > 0;
+  return std::count(formats.begin(), formats.end(), Format::png) + std::count(formats.begin(), formats.end(), Format::sheet) > 0;
+}
+
+/// The OpenImageIO module, loaded now if a table's formats need it: without it the bake stops
+/// before baking, naming the first table and format that needs it.
+void check_image_module(const Specs& specs) {
+  for (const TableJob* job : specs) {
+    const TableOutput& spec = output_of(*job);
+    for (Format f : spec.formats) {
+      if (needs_image_module(f)) image_module("table '" + spec.name + "': format '" + name(f) + "'");
+    }
+  }
 }
 
 void check_report_directory(const std::string& report) {
@@ -82,6 +95,7 @@ std::unique_ptr<DirectoryLock> prepare_output(const BakeReport& r, const Specs& 
   const std::vector<PlannedFile> files = planned_files(r, specs);
   check_distinct(files);
   if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(preview);
+  check_image_module(specs);
   for (const PlannedFile& f : files) check_replaceable(f.path);  // again at the commit
   ensure_directory(r.output_dir);
   auto lock = std::make_unique<DirectoryLock>(r.output_dir);
@@ -95,6 +109,7 @@ std::unique_ptr<DirectoryLock> prepare_output(const BakeReport& r, const Specs& 
 /// byte for byte); a report file is writable and none of the golden files (it would replace one).
 void prepare_check(const BakeReport& r, const Specs& specs, const PipelineOptions& o) {
   if (std::any_of(specs.begin(), specs.end(), makes_preview)) check_preview_options(o.preview);
+  check_image_module(specs);
   if (r.report.empty()) return;
   std::error_code ec;
   const std::filesystem::path report = std::filesystem::weakly_canonical(r.report, ec);

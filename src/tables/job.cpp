@@ -50,6 +50,9 @@ std::string extension(Format f) {
     case Format::png16: return ".png";
     case Format::glsl: return ".glsl";
     case Format::hlsl: return ".hlsl";
+    case Format::tiff: return ".tiff";
+    case Format::hdr: return ".hdr";
+    case Format::sheet: return ".sheet.png";
   }
   return "";
 }

@@ -95,6 +95,9 @@ enum class Format {
   png16,   ///< the table as data: NAME.png, 16-bit linear RGB, untagged (io/data_png.h; glTF-Sample-Viewer)
   glsl,    ///< NAME.glsl: GLSL functions that look the table up and apply it (io/shader_code.h)
   hlsl,    ///< NAME.hlsl: the same in HLSL (io/shader_code.h)
+  tiff,    ///< NAME.tiff: the table as TIFF data, by the OpenImageIO module (io/image_file.h)
+  hdr,     ///< NAME.hdr: the table as Radiance RGBE data, by the OpenImageIO module (io/image_file.h)
+  sheet,   ///< NAME.sheet.png: a labelled picture for people, by the OpenImageIO module (io/sheet.h)
 };
 inline constexpr EnumNames format_names{
     std::pair{Format::exr, std::string_view("exr")},
@@ -104,7 +107,13 @@ inline constexpr EnumNames format_names{
     std::pair{Format::png, std::string_view("png")},
     std::pair{Format::png16, std::string_view("png16")},
     std::pair{Format::glsl, std::string_view("glsl")},
-    std::pair{Format::hlsl, std::string_view("hlsl")}};
+    std::pair{Format::hlsl, std::string_view("hlsl")},
+    std::pair{Format::tiff, std::string_view("tiff")},
+    std::pair{Format::hdr, std::string_view("hdr")},
+    std::pair{Format::sheet, std::string_view("sheet")}};
+
+/// Whether writing format `f` needs the OpenImageIO module (platform/image_module.h).
+constexpr bool needs_image_module(Format f) { return f == Format::tiff || f == Format::hdr || f == Format::sheet; }
 
 /// What every written table carries beyond its values: its file stem, storage and provenance.
 struct TableOutput {

@@ -78,10 +78,12 @@ add_library(brdfbake_core
   src/io/manifest.cpp
   src/io/inspect.cpp
   src/io/diff.cpp
+  src/io/candidate_mapping.cpp
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp
   src/io/image_file.cpp
+  src/io/foreign_image.cpp
   src/io/sheet.cpp
   src/platform/image_module.cpp
   src/pipeline/bake_recipe.cpp

@@ -34,10 +34,12 @@ brdfbake_test(glass_test tables/glass_test.cpp)
 brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp COST 100)
 add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)
-brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp)
+brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp io/foreign_image_test.cpp)
 target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
+add_dependencies(io_test brdfbake_oiio)  # foreign_image_test decodes through the module
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp
-              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp cli/update_test.cpp COST 10)
+              cli/gate_test.cpp cli/output_safety_test.cpp cli/robustness_test.cpp cli/newcomer_test.cpp cli/update_test.cpp
+              cli/foreign_image_test.cpp COST 10)
 add_dependencies(cli_test brdfbake)
 target_link_libraries(cli_test PRIVATE PkgConfig::OPENEXR)  # gate_test writes a third-party EXR
 # LD_PRELOADed by the interrupt tests: logs fsync and rename, raises a signal at the first rename.

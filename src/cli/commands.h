@@ -59,6 +59,7 @@ struct ChartCommand {
 struct DiffCommand {
   std::string golden, candidate;
   DiffTolerance tolerance;
+  CandidateMapping mapping;  ///< --channels, --transpose, --flip-y, --srgb: the NEW file only
   bool json = false;
   std::string heatmap;
 };
@@ -73,6 +74,8 @@ int run_preview(const PreviewCommand& o);
 void add_tolerance_options(CLI::App* cmd, DiffTolerance& t);
 /// --ocio, --display, --view (bake and preview).
 void add_colour_options(CLI::App* cmd, PreviewOptions& p);
+/// --channels, --transpose, --flip-y, --srgb (diff): how to read the NEW file.
+void add_mapping_options(CLI::App* cmd, CandidateMapping& m);
 /// Prints the report; the exit code: 0 equal within tolerance, 1 different.
 int report_diff(const PathDiff& d, bool json);
 

@@ -35,13 +35,25 @@ void add_tolerance_options(CLI::App* cmd, DiffTolerance& t) {
                 "Compare values by position only (dimensions, axis sizes and channel count must agree): for tables without brdfbake's attributes");
 }
 
+void add_mapping_options(CLI::App* cmd, CandidateMapping& m) {
+  cmd->add_option("--channels", m.channels,
+                  "NEW file only: pick and order its channels, by the file's names, letters R,G,B,A or indices (--channels R,G)")
+      ->delimiter(',')
+      ->type_name("C,C,...");
+  cmd->add_flag("--transpose", m.transpose, "NEW file only: swap its x and y axes (after --channels)");
+  cmd->add_flag("--flip-y", m.flip_y, "NEW file only: reverse its rows (after --transpose)");
+  cmd->add_flag("--srgb", m.srgb,
+                "NEW file only: decode its values through the sRGB EOTF (a LUT stored sRGB-encoded by mistake); the rounding allowance follows the curve. "
+                "All four apply to every pair of a directory diff");
+}
+
 int report_diff(const PathDiff& d, bool json) {
   std::cout << (json ? diff_json(d).dump(2) + "\n" : diff_text(d));
   return d.equal() ? 0 : 1;
 }
 
 int run_diff(const DiffCommand& o) {
-  const PathDiff d = diff_paths(o.golden, o.candidate, o.tolerance);
+  const PathDiff d = diff_paths(o.golden, o.candidate, o.tolerance, o.mapping);
   if (!o.heatmap.empty()) {
     if (d.tables.size() != 1 || !d.tables[0].mismatches.empty()) {
       throw UsageError("--heatmap " + o.heatmap + ": needs one pair of tables of the same shape");

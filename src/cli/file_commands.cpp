@@ -12,8 +12,7 @@ namespace brdfbake::cli {
 int run_inspect(const InspectOptions& o) {
   ReadFacts facts;  // the format as read: a pipe (inspect /dev/stdin) cannot be read again
   const Table t = read_table(o.file, &facts);
-  const std::string& format = facts.format;
-  std::cout << (o.json ? inspect_json(t, o.file, format) : inspect_text(t, o.file, format));
+  std::cout << (o.json ? inspect_json(t, o.file, facts) : inspect_text(t, o.file, facts));
   return 0;
 }
 

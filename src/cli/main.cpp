@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
   add_tolerance_options(bake, bake_options.tolerance);
   add_colour_options(bake, bake_options.preview);
   InspectOptions inspect_options;
-  CLI::App* inspect = app.add_subcommand("inspect", "Print what an EXR or KTX2 table file holds");
-  inspect->add_option("file", inspect_options.file, "EXR or KTX2 file")->required();
+  CLI::App* inspect = app.add_subcommand("inspect", "Print what a table file holds (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO)");
+  inspect->add_option("file", inspect_options.file, "EXR or KTX2 file, or any image OpenImageIO reads")->required();
   inspect->add_flag("--json", inspect_options.json, "Print JSON");
   PreviewCommand preview_options;
   CLI::App* preview = app.add_subcommand("preview", "Write a colour-managed PNG preview of a table file");
@@ -83,10 +83,11 @@ int main(int argc, char** argv) {
   preview->add_option("-o,--output", preview_options.output, "Output PNG (must end in .preview.png)");
   add_colour_options(preview, preview_options.preview);
   DiffCommand diff_options;
-  CLI::App* diff = app.add_subcommand("diff", "Compare table files (EXR, KTX2) or directories with golden copies");
+  CLI::App* diff = app.add_subcommand("diff", "Compare table files (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO) or directories with golden copies");
   diff->add_option("golden", diff_options.golden, "Golden file or directory")->required();
   diff->add_option("new", diff_options.candidate, "New file or directory")->required();
   add_tolerance_options(diff, diff_options.tolerance);
+  add_mapping_options(diff, diff_options.mapping);
   diff->add_flag("--json", diff_options.json, "Print the report as JSON");
   diff->add_option("--heatmap", diff_options.heatmap, "Write a colour-managed heatmap of |difference| (red: beyond tolerance)")
       ->type_name("OUT.png");

@@ -35,14 +35,6 @@ constexpr png_uint_32 max_png_side = 4096;
 /// The most text a golden .h / .inc may hold: 4096 x 4096 x 4 float literals of ~13 characters.
 constexpr uint64_t max_text_bytes = max_table_bytes / 2;
 
-/// The generic axes of a w x h x d table, as the readers give a file without a self-description.
-std::vector<Axis> generic_axes(int w, int h, int d) {
-  std::vector<Axis> axes{Axis{"x", "x", Mapping::linear, Grid::texel_center, w}};
-  if (h > 1 || d > 1) axes.push_back(Axis{"y", "y", Mapping::linear, Grid::texel_center, h});
-  if (d > 1) axes.push_back(Axis{"z", "z", Mapping::linear, Grid::texel_center, d});
-  return axes;
-}
-
 /// The names describe() gives n channels in a file: "Y" for one, else R, G, B, A.
 std::vector<std::string> described_channel_names(int n) {
   if (n == 1) return {"Y"};

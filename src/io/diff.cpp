@@ -63,11 +63,20 @@ double abs_tolerance(const TableDiff& d, const Table& g, int c, const DiffTolera
   return g.max_error(c);
 }
 
-/// The absolute limit for golden value a: the channel's absolute tolerance, plus (defaulted) the
-/// rounding at a; -1: none.
-double absolute_limit(const TableDiff& d, const ChannelDiff& r, double a) {
+/// The absolute limit for golden value a in a texel whose largest |golden| is texel_max: the
+/// channel's absolute tolerance, plus (defaulted) the rounding at a; -1: none.
+double absolute_limit(const TableDiff& d, const ChannelDiff& r, double a, double texel_max) {
   if (r.abs_tolerance < 0) return -1;
-  return r.abs_tolerance + (r.rounding ? rounding_allowance(d.golden_pixels, d.candidate_pixels, a) : 0.0);
+  return r.abs_tolerance +
+         (r.rounding ? rounding_allowance(d.golden_pixels, d.candidate_pixels, a, texel_max, d.candidate_srgb) : 0.0);
+}
+
+/// The largest |value| of the texel holding value i (what RGBE rounds relative to).
+double texel_max(const Table& t, size_t i) {
+  const size_t n = size_t(t.channel_count()), first = i / n * n;
+  double m = 0;
+  for (size_t k = first; k < first + n; ++k) m = std::max(m, std::abs(t.values[k]));
+  return m;
 }
 
 /// How far a value may move under the tolerances given: the most lenient of them, in absolute terms.
@@ -90,11 +99,13 @@ ChannelDiff compare_channel(TableDiff& d, const Table& g, const Table& n, int c,
   for (size_t i = c; i < g.values.size(); i += channels, ++count) {
     const double a = g.values[i], b = n.values[i], e = std::abs(b - a);
     const double rel = e == 0 ? 0 : e / std::max(std::abs(a), std::abs(b));
-    const int64_t ulps = ulp_distance(a, b, d.ulp_type);
+    // RGBE's units are those of the texel's largest component (storage_unit), not of the value.
+    const int64_t ulps = d.ulp_type == PixelType::rgbe ? std::llround(e / storage_unit(PixelType::rgbe, texel_max(g, i)))
+                                                       : ulp_distance(a, b, d.ulp_type);
     sum2 += e * e;
     r.max_rel = std::max(r.max_rel, rel);
     r.max_ulps = std::max(r.max_ulps, ulps);
-    const double limit = absolute_limit(d, r, a);
+    const double limit = absolute_limit(d, r, a, texel_max(g, i));
     const bool pass = (limit >= 0 && e <= limit) || (tol.rel && rel <= *tol.rel) ||
                       (tol.ulps && ulps <= *tol.ulps);
     r.exceeding += pass ? 0 : 1;
@@ -142,6 +153,7 @@ Precision precision_of(PixelType p) {
     case PixelType::unorm8: return Precision::unorm8;
     case PixelType::unorm16: return Precision::unorm16;
     case PixelType::half: return Precision::half;
+    case PixelType::rgbe:
     case PixelType::float32: break;
   }
   return Precision::float32;
@@ -150,6 +162,7 @@ Precision precision_of(PixelType p) {
 }  // namespace
 
 int64_t ulp_distance(double a, double b, PixelType p) {
+  if (p == PixelType::rgbe) return std::llround(std::abs(a - b) / storage_unit(p, std::max(std::abs(a), std::abs(b))));
   const Precision q = precision_of(p);
   if (!is_unorm(q)) return ulp_distance(a, b, q);
   // Steps of 1 / (2^bits - 1) (unorm values are k / 65535 or k / 255 exactly, so llround recovers k).
@@ -158,6 +171,7 @@ int64_t ulp_distance(double a, double b, PixelType p) {
 
 std::string name(PixelType p) {
   switch (p) {
+    case PixelType::rgbe: return "RGBE (8-bit mantissas, shared exponent)";
     case PixelType::unorm8: return "8-bit unsigned normalised";
     case PixelType::unorm16: return "16-bit unsigned normalised";
     case PixelType::half: return "half";
@@ -176,9 +190,14 @@ PixelType pixel_type(Precision p) {
   return PixelType::float32;
 }
 
+PixelType pixel_type(const ReadFacts& f) { return f.rgbe ? PixelType::rgbe : pixel_type(f.pixels); }
+
 PixelType coarser(PixelType a, PixelType b) { return std::min(a, b); }  // the enum is ordered coarse to fine
 
 double storage_unit(PixelType p, double v) {
+  // RGBE: M = f 2^E with f in [0.5, 1) has mantissas k 2^(E - 8); E - 8 = ilogb(M) - 7. An all-zero
+  // pixel is stored exactly: the smallest step there is (exponent byte 0 means zero).
+  if (p == PixelType::rgbe) return v == 0 ? std::ldexp(1.0, -136) : std::ldexp(1.0, std::ilogb(std::abs(v)) - 7);
   if (is_unorm(precision_of(p))) return 1.0 / unorm_scale(precision_of(p));
   // The exponent of |v|, clamped at the smallest normal one (subnormals share its spacing).
   const bool is_half = p == PixelType::half;
@@ -188,7 +207,41 @@ double storage_unit(PixelType p, double v) {
 }
 
 double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g) {
-  return 2 * std::max(storage_unit(golden_pixels, std::abs(g)), storage_unit(candidate_pixels, std::abs(g)));
+  return rounding_allowance(golden_pixels, candidate_pixels, g, std::abs(g), false);
+}
+
+namespace {
+
+/// The unit of `p` for value v in a texel whose largest |value| is m.
+double unit_at(PixelType p, double v, double m) { return storage_unit(p, p == PixelType::rgbe ? m : std::abs(v)); }
+
+}  // namespace
+
+double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g, double texel_max, bool candidate_srgb) {
+  double candidate = unit_at(candidate_pixels, g, texel_max);
+  if (candidate_srgb) {
+    // The candidate's steps are steps of the encoded value e = srgb(g): in linear terms a step
+    // times the curve's slope, taken at the top of the two steps above e (the slope only grows).
+    const double e = linear_to_srgb(std::min(std::abs(g), 1.0));
+    const double step = unit_at(candidate_pixels, e, linear_to_srgb(std::min(texel_max, 1.0)));
+    candidate = step * srgb_slope(std::min(e + 2 * step, 1.0));
+  }
+  return 2 * std::max(unit_at(golden_pixels, g, texel_max), candidate);
+}
+
+double srgb_to_linear(double v) {
+  const double a = std::abs(v), l = a <= 0.04045 ? a / 12.92 : std::pow((a + 0.055) / 1.055, 2.4);
+  return std::copysign(l, v);
+}
+
+double srgb_slope(double v) {
+  const double a = std::abs(v);
+  return a <= 0.04045 ? 1 / 12.92 : 2.4 / 1.055 * std::pow((a + 0.055) / 1.055, 1.4);
+}
+
+double linear_to_srgb(double v) {
+  const double a = std::abs(v), e = a <= 0.0031308 ? 12.92 * a : 1.055 * std::pow(a, 1 / 2.4) - 0.055;
+  return std::copysign(e, v);
 }
 
 Table as_stored(Table t) {
@@ -196,11 +249,14 @@ Table as_stored(Table t) {
   return t;
 }
 
-TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol, PixelType golden_pixels,
-                      PixelType candidate_pixels) {
+namespace {
+
+TableDiff compare_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol, PixelType golden_pixels,
+                         PixelType candidate_pixels, bool candidate_srgb) {
   TableDiff d;
   d.shape = golden;
   d.tolerance_given = tol.given();
+  d.candidate_srgb = candidate_srgb;
   d.mismatches = structure_mismatches(golden, candidate, tol.ignore_metadata);
   if (!d.mismatches.empty()) return d;
   d.ulp_type = coarser(golden_pixels, candidate_pixels);
@@ -210,6 +266,13 @@ TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTol
   d.difference.resize(golden.values.size());
   for (size_t i = 0; i < golden.values.size(); ++i) d.difference[i] = std::abs(candidate.values[i] - golden.values[i]);
   return d;
+}
+
+}  // namespace
+
+TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol, PixelType golden_pixels,
+                      PixelType candidate_pixels) {
+  return compare_tables(golden, candidate, tol, golden_pixels, candidate_pixels, false);
 }
 
 TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTolerance& tol) {
@@ -292,24 +355,25 @@ std::set<std::string> table_files(const std::filesystem::path& dir) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".exr" || ext == ".ktx2")) names.insert(e.path().filename().string());
+    if (e.is_regular_file() && (ext == ".exr" || ext == ".ktx2" || ext == ".tiff" || ext == ".hdr")) names.insert(e.path().filename().string());
   }
   if (ec) throw ReadError(dir.string() + ": cannot list the directory: " + ec.message());
   return names;
 }
 
-TableDiff diff_files(const std::string& golden, const std::string& candidate, const DiffTolerance& tol) {
+TableDiff diff_files(const std::string& golden, const std::string& candidate, const DiffTolerance& tol, const CandidateMapping& m) {
   // The pixel types as read_table found them: a pipe (diff g.exr <(cat n.exr)) cannot be opened again.
   ReadFacts golden_file, candidate_file;
-  const Table g = read_table(golden, &golden_file), n = read_table(candidate, &candidate_file);
-  TableDiff d = diff_tables(g, n, tol, pixel_type(golden_file.pixels), pixel_type(candidate_file.pixels));
+  const Table g = read_table(golden, &golden_file);
+  const Table n = map_candidate(read_table(candidate, &candidate_file), m, candidate_file.channel_names, candidate);
+  TableDiff d = compare_tables(g, n, tol, pixel_type(golden_file), pixel_type(candidate_file), m.srgb);
   d.golden = golden, d.candidate = candidate;
   return d;
 }
 
 }  // namespace
 
-PathDiff diff_paths(const std::string& golden, const std::string& candidate, const DiffTolerance& tol) {
+PathDiff diff_paths(const std::string& golden, const std::string& candidate, const DiffTolerance& tol, const CandidateMapping& mapping) {
   namespace fs = std::filesystem;
   PathDiff r;
   const bool gdir = fs::is_directory(golden), ndir = fs::is_directory(candidate);
@@ -317,11 +381,11 @@ PathDiff diff_paths(const std::string& golden, const std::string& candidate, con
     throw ReadError((gdir ? candidate : golden) + ": not a directory, while " + (gdir ? golden : candidate) + " is one");
   }
   if (!gdir) {
-    r.tables.push_back(diff_files(golden, candidate, tol));
+    r.tables.push_back(diff_files(golden, candidate, tol, mapping));
     return r;
   }
   const std::set<std::string> g = table_files(golden), n = table_files(candidate);
-  if (g.empty() && n.empty()) throw ReadError(golden + " and " + candidate + ": nothing to compare (no .exr or .ktx2 file in either)");
+  if (g.empty() && n.empty()) throw ReadError(golden + " and " + candidate + ": nothing to compare (no .exr, .ktx2, .tiff or .hdr file in either)");
   for (const std::string& name : g) {
     if (!n.count(name)) r.one_sided.push_back("only in " + golden + ": " + name);
   }
@@ -329,7 +393,9 @@ PathDiff diff_paths(const std::string& golden, const std::string& candidate, con
     if (!g.count(name)) r.one_sided.push_back("only in " + candidate + ": " + name);
   }
   for (const std::string& name : g) {
-    if (n.count(name)) r.tables.push_back(diff_files((fs::path(golden) / name).string(), (fs::path(candidate) / name).string(), tol));
+    if (n.count(name)) {
+      r.tables.push_back(diff_files((fs::path(golden) / name).string(), (fs::path(candidate) / name).string(), tol, mapping));
+    }
   }
   return r;
 }

@@ -31,15 +31,32 @@ const char* axis_letter[3] = {"x", "y", "z"};
 /// reach the terminal escaped, as in error messages (one_line), never raw.
 std::string line(const std::string& text) { return one_line(text) + "\n"; }
 
+bool foreign(const ReadFacts& f) { return f.format != "exr" && f.format != "ktx2"; }
+
+/// What a foreign image's file says of itself (read_table's facts, not its attributes).
+std::string file_facts(const Table& t, const ReadFacts& f) {
+  std::string channels;
+  for (const std::string& c : f.channel_names) channels += (channels.empty() ? "" : ", ") + c;
+  std::string s = line("  file: " + f.format + ", " + f.sample_type + " samples, " + (f.srgb ? "tagged sRGB" : "not tagged sRGB") + ", " +
+                       t.shape_text() + ", channels " + channels +
+                       (f.colour_space.empty() ? "" : " (OpenImageIO's colour space: " + f.colour_space + ")"));
+  if (f.srgb) s += line("  hint: the file says its values are sRGB-encoded; they are shown as stored (diff --srgb decodes them)");
+  if (f.subimages > 1) s += line("  note: the file has " + std::to_string(f.subimages) + " subimages; the first was read");
+  if (f.mip_levels > 1) s += line("  note: the file has " + std::to_string(f.mip_levels) + " mip levels; the first was read");
+  return s;
+}
+
 }  // namespace
 
-std::string inspect_text(const Table& t, const std::string& path, const std::string& format) {
+std::string inspect_text(const Table& t, const std::string& path, const ReadFacts& facts) {
+  const std::string& format = facts.format;
   std::string s = line(path + ": " + (t.kind.empty() ? "a" : t.kind) + " table" + (t.name.empty() ? "" : " '" + t.name + "'") +
                        ", " + t.shape_text() + ", " + std::to_string(t.channel_count()) + " channel" + (t.channel_count() > 1 ? "s" : "") +
                        ", " + name(t.storage) + ", " + format +
                        (t.ktx2_components > t.channel_count() ? " in " + std::to_string(t.ktx2_components) + " components (ktx2_format)" : ""));
+  if (foreign(facts)) s += file_facts(t, facts);
   const std::vector<Range> r = ranges(t);
-  const std::vector<std::string> file = file_channel_names(std::min(3, t.channel_count()));
+  const std::vector<std::string> file = foreign(facts) ? facts.channel_names : file_channel_names(std::min(3, t.channel_count()));
   for (int c = 0; c < t.channel_count(); ++c) {
     s += line("  channel " + (c < static_cast<int>(file.size()) ? file[c] + " = " : std::string()) + t.channels[c].name +
               (t.channels[c].meaning.empty() ? "" : " (" + t.channels[c].meaning + ")") + ": min " + format_number(r[c].min) +
@@ -57,10 +74,18 @@ std::string inspect_text(const Table& t, const std::string& path, const std::str
   return s;
 }
 
-std::string inspect_json(const Table& t, const std::string& path, const std::string& format) {
+std::string inspect_json(const Table& t, const std::string& path, const ReadFacts& facts) {
   nlohmann::ordered_json j;
   j["file"] = path;
-  j["format"] = format;
+  j["format"] = facts.format;
+  if (foreign(facts)) {
+    j["sample_type"] = facts.sample_type;
+    j["srgb_tagged"] = facts.srgb;
+    j["colour_space"] = facts.colour_space;
+    j["file_channels"] = facts.channel_names;
+    j["subimages"] = facts.subimages;
+    j["mip_levels"] = facts.mip_levels;
+  }
   j["name"] = t.name;
   j["kind"] = t.kind;
   j["dimensions"] = nlohmann::ordered_json::array();

@@ -243,6 +243,7 @@ class Reader {
     if (first.size.size() == 3 && std::count(s.formats.begin(), s.formats.end(), Format::png16)) {
       r.fail("formats", r.key_in("formats") + " lists 'png16': a data PNG holds 1-D and 2-D tables");
     }
+    refuse_unstorable_images(r, s.formats, static_cast<int>(first.size.size()), static_cast<int>(s.channels.size()));
     bool auto_precision = false;
     read_ktx2_format(r, s, auto_precision, static_cast<int>(s.channels.size()));
     read_ktx2_1d(r, s, static_cast<int>(first.size.size()));

@@ -356,6 +356,20 @@ void refuse_unbounded_unorm(KeyReader& r, Precision precision, const Job& job, c
   }
 }
 
+void refuse_unstorable_images(KeyReader& r, const std::vector<Format>& formats, int dimensions, int channels) {
+  const auto lists = [&](Format f) { return std::count(formats.begin(), formats.end(), f) > 0; };
+  for (Format f : {Format::tiff, Format::hdr}) {
+    if (lists(f) && dimensions == 3) {
+      r.fail("formats", r.key_in("formats") + " lists '" + name(f) + "': a " + (f == Format::tiff ? "TIFF" : "Radiance HDR") +
+                            " file holds 1-D and 2-D tables");
+    }
+  }
+  if (lists(Format::hdr) && channels > 3) {
+    r.fail("formats", r.key_in("formats") + " lists 'hdr': a Radiance HDR file holds R, G, B, the table has " + std::to_string(channels) +
+                          " channels (use tiff)");
+  }
+}
+
 Job read_job(KeyReader& r, bool name_the_entry) {
   Job s;
   s.name = read_table_name(r);
@@ -382,6 +396,7 @@ Job read_job(KeyReader& r, bool name_the_entry) {
     r.fail("formats", r.key_in("formats") + " lists 'png16': a data PNG holds 1-D and 2-D tables");
   }
   s.kind->read_options(r, s);
+  refuse_unstorable_images(r, s.formats, dims, static_cast<int>(s.kind->channels(s).size()));
   read_engine_layout(r, s);
   read_flip_y(r, s);
   read_method(r, s);

@@ -39,4 +39,8 @@ void read_ktx2_1d(KeyReader& keys, TableOutput& out, int dimensions);
 /// job's kind may exceed 1 (KindInfo::upper_bound): a unorm texel would clip it.
 void refuse_unbounded_unorm(KeyReader& keys, Precision precision, const Job& job, const std::vector<std::string>& channels);
 
+/// Refuses formats tiff and hdr for a table they cannot hold, before baking: a 3-D one (either),
+/// more than 3 `channels` (hdr: RGB). Negative values, known only after baking, the writer refuses.
+void refuse_unstorable_images(KeyReader& keys, const std::vector<Format>& formats, int dimensions, int channels);
+
 }  // namespace brdfbake

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "brdfbake/io/reader.h"
 #include "brdfbake/tables/table.h"
 
 namespace brdfbake {
@@ -28,17 +29,44 @@ struct DiffTolerance {
 };
 
 /// How a file really stores its values, read from its pixels (EXR channel types, the KTX2
-/// vkFormat, a 16-bit PNG), never from its attributes.
-enum class PixelType { unorm8, unorm16, half, float32 };
+/// vkFormat, a 16-bit PNG, a Radiance HDR), never from its attributes. rgbe: Radiance's 8-bit
+/// mantissas sharing one exponent per pixel, so its rounding is relative to the pixel's largest
+/// component, not to the value.
+enum class PixelType { rgbe, unorm8, unorm16, half, float32 };
 
-/// "8-bit unsigned normalised", "16-bit unsigned normalised", "half", "float".
+/// How the NEW file of a diff is to be read (a third-party LUT in another layout), applied to it
+/// alone, in this order: channels picked, x and y swapped, rows reversed, sRGB decoded.
+struct CandidateMapping {
+  std::vector<std::string> channels;  ///< pick and order: the file's channel names, letters R, G, B, A, or indices 0..
+  bool transpose = false;             ///< swap x and y (2-D and 3-D tables: per slice)
+  bool flip_y = false;                ///< reverse the rows
+  bool srgb = false;                  ///< decode the values through the sRGB EOTF (LUTs stored sRGB-encoded by mistake)
+
+  bool any() const { return !channels.empty() || transpose || flip_y || srgb; }
+};
+
+/// `t` (read from `path`, whose own channel names are `file_channels`) as `m` says; ReadError
+/// naming the file and the option for a channel it does not have or a 1-D table to transpose or flip.
+Table map_candidate(Table t, const CandidateMapping& m, const std::vector<std::string>& file_channels, const std::string& path);
+
+/// The sRGB EOTF (IEC 61966-2-1): encoded value -> linear; and its slope d linear / d encoded.
+double srgb_to_linear(double v);
+double srgb_slope(double v);
+/// The inverse of srgb_to_linear.
+double linear_to_srgb(double v);
+
+/// "RGBE (8-bit mantissas, shared exponent)", "8-bit unsigned normalised", "16-bit unsigned normalised", "half", "float".
 std::string name(PixelType p);
 /// The pixel type a writer uses for storage precision `p`.
 PixelType pixel_type(Precision p);
+/// The pixel type of a file as read_table found it.
+PixelType pixel_type(const ReadFacts& f);
 /// Of two pixel types, the one that rounds more coarsely (unorm8, then unorm16, count as coarser than half).
 PixelType coarser(PixelType a, PixelType b);
 /// One unit in the last place of `p` at magnitude |v| (for unorm16: 1 / 65535, unorm8: 1 / 255), the most two
-/// roundings of nearby values to `p` (half a unit each) can move them apart.
+/// roundings of nearby values to `p` (half a unit each) can move them apart. rgbe: v is the
+/// pixel's largest component M, and the unit is its mantissa step 2^(floor(log2 M) - 7), between
+/// M / 256 and M / 128 (Radiance's encoder truncates, so one encoding errs by up to a unit).
 double storage_unit(PixelType p, double v);
 
 /// The comparison of one channel.
@@ -63,6 +91,7 @@ struct TableDiff {
   PixelType ulp_type = PixelType::float32;  ///< the coarser of the two tables' pixel types
   PixelType golden_pixels = PixelType::float32, candidate_pixels = PixelType::float32;
   bool tolerance_given = false;             ///< false: the golden file's estimate and rounding
+  bool candidate_srgb = false;              ///< the candidate's values were sRGB-decoded (--srgb): its rounding follows the curve
 
   bool equal() const;
 };
@@ -82,7 +111,12 @@ TableDiff diff_tables(const Table& golden, const Table& candidate, const DiffTol
 /// perhaps in the binade above). Nothing of the candidate but its pixel type counts.
 double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g);
 
-/// Two files, or two directories whose table files (.exr, .ktx2) are matched by name.
+/// The same, at golden value g in a texel whose largest |golden| component is `texel_max` (what
+/// RGBE rounds relative to), with the candidate's rounding taken through the sRGB curve if it was
+/// decoded (`candidate_srgb`: a step of the encoded value moves the linear one by the slope).
+double rounding_allowance(PixelType golden_pixels, PixelType candidate_pixels, double g, double texel_max, bool candidate_srgb);
+
+/// Two files, or two directories whose table files (.exr, .ktx2, .tiff, .hdr) are matched by name.
 struct PathDiff {
   std::vector<TableDiff> tables;
   std::vector<std::string> one_sided;  ///< "only in DIR: NAME", each a failure
@@ -92,7 +126,9 @@ struct PathDiff {
 
 /// Reads and compares; throws ReadError for an unreadable, truncated or invalid file, and for two
 /// directories without a table file between them ("nothing to compare").
-PathDiff diff_paths(const std::string& golden, const std::string& candidate, const DiffTolerance& tol);
+/// `mapping` applies to every new file (for directories: to every pair).
+PathDiff diff_paths(const std::string& golden, const std::string& candidate, const DiffTolerance& tol,
+                    const CandidateMapping& mapping = {});
 
 /// The coordinates of texel `texel` as "NoV 0.5, roughness 0.25 (texel 64, 32)".
 std::string texel_coordinates(const Table& t, size_t texel);

@@ -23,7 +23,8 @@ struct ReadError : UserError {
 /// worth would be 256 GiB, so headers asking for more than 2 GiB are refused before allocating.
 inline constexpr uint64_t max_table_bytes = uint64_t(2) << 30;
 
-/// "exr" or "ktx2" by the file's first bytes, "" for anything else (or an unreadable file).
+/// "exr" or "ktx2" by the file's first bytes, "" for anything else (or an unreadable file: any
+/// other image is read through the OpenImageIO module).
 /// It reads the file again: after read_table, take ReadFacts::format instead (a pipe reads once).
 std::string file_format(const std::string& path);
 
@@ -32,16 +33,34 @@ std::string format_of_bytes(const std::string& head);
 
 /// What read_table found in the file itself, never taken from its attributes.
 struct ReadFacts {
-  std::string format;                   ///< "exr" or "ktx2"
+  std::string format;                   ///< "exr", "ktx2", else OpenImageIO's name: "png", "tiff", "hdr", "dds", ...
   Precision pixels = Precision::float32;  ///< how the values are stored: half if any channel is
+  bool rgbe = false;                    ///< Radiance RGBE (pixels float32): 8-bit mantissas, one exponent per pixel
+  std::string sample_type;              ///< a foreign image's own: "uint8", "uint16", "half", "float", "rgbe", ...
+  bool srgb = false;                    ///< a foreign image tagged sRGB-encoded (information: never applied)
+  std::string colour_space;             ///< a foreign image's colour space as OpenImageIO names it ("sRGB", "Gamma2.2", "linear", ...)
+  int subimages = 1, mip_levels = 1;    ///< a foreign image's; the first of each was read
+  std::vector<std::string> channel_names;  ///< the file's own channel names, in order
 };
 
-/// Reads an EXR or KTX2 file (by its first bytes) into a Table. With brdfbake's attributes the
+/// The generic axes of a w x h x d table ("x", "y", "z" on texel centres; 1-D if h = d = 1), as
+/// the readers give a file without a self-description.
+std::vector<Axis> generic_axes(int w, int h, int d);
+
+/// Reads an EXR or KTX2 file (by its first bytes) into a Table; any other image (PNG, TIFF, HDR,
+/// DDS, JPEG, ...) through the OpenImageIO module, loaded only then (without it: UserError naming
+/// the file and what to install). A foreign image's channels keep the file's names (R, G, B, A);
+/// its string attributes (PNG text chunks, TIFF ImageDescription written by brdfbake) are its
+/// self-description. With brdfbake's attributes the
 /// axes, channels, kind and the rest of the self-description come back; otherwise the axes are
 /// generic ("x", "y", "z" on texel centres) and the channels keep the file's names. The file is
 /// read once, whatever it is (a regular file, a pipe, /dev/stdin: io/input_file.h), at most
 /// max_table_bytes + 1 MiB of it; `facts`, if given, receives what the file itself says.
 Table read_table(const std::string& path, ReadFacts* facts = nullptr);
+
+/// A foreign image held in memory (the bytes of file `path`, named in messages) read as
+/// read_table reads one: through the OpenImageIO module.
+Table read_image_bytes(const std::string& bytes, const std::string& path, ReadFacts* facts = nullptr);
 
 /// Rebuilds name, kind, axes, channel meanings, storage and attributes of `t` from the key/value
 /// self-description written by describe() (io/description.h); `file_channels` are the names the

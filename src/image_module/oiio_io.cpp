@@ -4,11 +4,16 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <cstdio>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -118,6 +123,78 @@ std::string oiio_error(ImageInput* in) {
   return e;
 }
 
+/// libpng (under OIIO's PNG reader) prints its complaints to stderr itself ("libpng error: ..."),
+/// while brdfbake reports each problem in one line of its own: stderr points at /dev/null while a
+/// file is decoded. One decode at a time, since the descriptor is the process's.
+class QuietStderr {
+ public:
+  QuietStderr() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = dup(2);
+    const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) dup2(null, 2);
+    if (null >= 0) close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) dup2(saved_, 2), close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
+
+/// The reader of `format` (a format name or an extension) opened on `proxy`, or null: only
+/// readers that read from memory ("ioproxy") are tried, so no file is ever opened by name.
+std::unique_ptr<ImageInput> open_with(const std::string& format, const std::string& name, const ImageSpec& config,
+                                      OIIO::Filesystem::IOMemReader& proxy, std::string& error) {
+  std::unique_ptr<ImageInput> in = ImageInput::create(format, false, &config);
+  if (!in || !in->supports("ioproxy")) {
+    OIIO::geterror();  // create()'s message, if any: not this file's problem
+    return nullptr;
+  }
+  proxy.seek(0);
+  ImageSpec spec;
+  if (!in->set_ioproxy(&proxy) || !in->open(name, spec, config)) {
+    if (error.empty()) error = in->geterror();
+    return nullptr;
+  }
+  return in;
+}
+
+/// The reader the name's extension chooses, else the first that opens the content: the formats
+/// brdfbake users meet first (Targa, which has no signature, last), then any other OIIO knows.
+std::unique_ptr<ImageInput> open_memory(const std::string& name, const ImageSpec& config, OIIO::Filesystem::IOMemReader& proxy,
+                                        std::string& error) {
+  const size_t dot = name.find_last_of('.'), slash = name.find_last_of('/');
+  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  std::string extension = has_extension ? name.substr(dot + 1) : "";
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!extension.empty()) {
+    if (auto in = open_with(extension, name, config, proxy, error)) return in;
+  }
+  const auto map = OIIO::get_extension_map();
+  std::vector<std::string> formats{"png", "openexr", "tiff", "hdr", "dds", "jpeg", "bmp"};
+  for (const auto& [format, extensions] : map) {
+    if (format != "targa" && std::find(formats.begin(), formats.end(), format) == formats.end()) formats.push_back(format);
+  }
+  formats.push_back("targa");
+  for (const std::string& f : formats) {
+    const auto it = map.find(f);  // the extension's own reader has been tried
+    if (it != map.end() && std::find(it->second.begin(), it->second.end(), extension) != it->second.end()) continue;
+    std::string ignored;  // another reader's complaint says nothing about the file
+    if (auto in = open_with(f, name, config, proxy, ignored)) return in;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 int decode(const void* bytes, size_t size, const char* name, const brdfbake_image_sink* sink, char* error, size_t error_size) {
@@ -125,9 +202,13 @@ int decode(const void* bytes, size_t size, const char* name, const brdfbake_imag
   ImageSpec config;
   // Data, not pictures: alpha stays as stored (OIIO would otherwise multiply colour by it).
   config.attribute("oiio:UnassociatedAlpha", 1);
-  // The name's extension chooses the reader; when it does not fit, OIIO tries the others on the content.
-  std::unique_ptr<ImageInput> in = ImageInput::open(name, &config, &proxy);
-  if (!in) return fail("not an image OpenImageIO reads (" + oiio_error(nullptr) + ")", error, error_size);
+  const QuietStderr quiet;
+  std::string why;
+  std::unique_ptr<ImageInput> in = open_memory(name ? name : "", config, proxy, why);
+  if (!in) {
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    return fail("not an image OpenImageIO reads" + (why.empty() ? std::string() : " (" + why + ")"), error, error_size);
+  }
   const ImageSpec& spec = in->spec();
   const std::string format = in->format_name();
   const int64_t w = spec.width, h = spec.height, d = spec.depth, n = spec.nchannels;
@@ -175,11 +256,18 @@ int encode(const brdfbake_image_request* r, const brdfbake_byte_sink* out, char*
   if (!writer) return fail("OpenImageIO has no " + format + " writer (" + OIIO::geterror() + ")", error, error_size);
   if (!writer->supports("ioproxy")) return fail("OpenImageIO's " + format + " writer cannot write to memory", error, error_size);
   ImageSpec spec(r->width, r->height, r->channels, format == "hdr" ? OIIO::TypeFloat : sample_type_of(r->sample_type));
-  // Data, not pictures: no alpha association, no "Software" or "DateTime" (the same bytes every time).
+  // Data, not pictures: no alpha association; no "Software" tag (OIIO adds none) and a fixed
+  // "DateTime" (the same bytes every time).
   spec.alpha_channel = -1;
   spec.attribute("oiio:UnassociatedAlpha", 1);
   if (r->srgb) spec.attribute("oiio:ColorSpace", "sRGB");
-  if (format == "tiff") spec.attribute("compression", "zip");
+  if (format == "tiff") {
+    spec.attribute("compression", "zip");
+    spec.attribute("tiff:half", 1);  // 16-bit floats as asked (OIIO 2.4 writes half as float otherwise)
+    // OIIO's TIFF writer stamps the time of writing unless DateTime is given: a fixed one, the
+    // epoch, which no reader takes for a real time, keeps the bytes the same on every run.
+    spec.attribute("DateTime", "1970:01:01 00:00:00");
+  }
   if (format == "png") spec.attribute("png:compressionLevel", 9);
   for (int i = 0; i < r->attribute_count; ++i) spec.attribute(r->keys[i], r->values[i]);
   std::vector<unsigned char> bytes;

@@ -192,22 +192,29 @@ TEST_F(ForeignImages, WithoutTheModuleAPngNeedsItAndAnExrDoesNot) {
   EXPECT_EQ(r.code, 0) << r.out;
 }
 
-/// A PNG signature and IHDR chunk stating w x h (RGB 8-bit), with its CRC, and nothing else.
-std::string png_header(uint32_t w, uint32_t h) {
+/// A PNG chunk: length, type, data, CRC-32 (PNG's, bit by bit).
+std::string png_chunk(const std::string& type, const std::string& data) {
   auto be = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)}; };
-  const std::string body = "IHDR" + be(w) + be(h) + std::string{8, 2, 0, 0, 0};
-  uint32_t crc = 0xffffffffu;  // CRC-32 (PNG's), bit by bit
+  const std::string body = type + data;
+  uint32_t crc = 0xffffffffu;
   for (unsigned char c : body) {
     crc ^= c;
     for (int k = 0; k < 8; ++k) crc = crc & 1 ? 0xedb88320u ^ (crc >> 1) : crc >> 1;
   }
-  return std::string("\x89PNG\r\n\x1a\n", 8) + be(13) + body + be(~crc);
+  return be(uint32_t(data.size())) + body + be(~crc);
+}
+
+/// A PNG whose IHDR states w x h (RGB 8-bit), with the start of an IDAT and nothing more.
+std::string png_header(uint32_t w, uint32_t h) {
+  auto be = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)}; };
+  return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", be(w) + be(h) + std::string{8, 2, 0, 0, 0}) +
+         png_chunk("IDAT", std::string("\x78\x9c", 2));
 }
 
 TEST_F(ForeignImages, TruncatedAndHugePngsAreOneLineExitTwo) {
   const std::string bytes = read_file(lut());
   std::ofstream(file("truncated.png"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  std::ofstream(file("huge.png"), std::ios::binary) << png_header(100000, 100000) << std::string(64, '\0');
+  std::ofstream(file("huge.png"), std::ios::binary) << png_header(100000, 100000);
   for (const char* name : {"truncated.png", "huge.png"}) {
     for (const std::string& verb : {"diff " + lut() + " ", std::string("inspect ")}) {
       const Result r = run(verb + file(name));
@@ -227,7 +234,7 @@ class ImageOutputs : public ForeignImages {
     std::ofstream(path) << "[[table]]\nname = \"dfg\"\nkind = \"dfg\"\nsize = [32, 16]\nformats = [\"exr\", \"tiff\", \"hdr\"]\n"
                            "[[table]]\nname = \"dfg16\"\nkind = \"dfg\"\nsize = [32, 16]\nprecision = \"unorm16\"\n"
                            "formats = [\"exr\", \"tiff\"]\n"
-                           "[[table]]\nname = \"g1\"\nkind = \"g1\"\nsize = [16]\nprecision = \"half\"\nformats = [\"exr\", \"tiff\", \"hdr\"]\n";
+                           "[[table]]\nname = \"eavg\"\nkind = \"eavg\"\nsize = [32]\nprecision = \"half\"\nformats = [\"exr\", \"tiff\", \"hdr\"]\n";
     return path;
   }
 };
@@ -236,8 +243,9 @@ TEST_F(ImageOutputs, ValuesReadBackByOpenImageIoMatchAndBytesAreReproducible) {
   const std::string a = file("a"), b = file("b"), c = file("c");
   ASSERT_EQ(run("bake " + recipe() + " -q -j1 -o " + a).code, 0);
   ASSERT_EQ(run("bake " + recipe() + " -q -j2 -o " + b).code, 0);
+  sleep(1);  // a clock in the file (TIFF's DateTime) would now differ
   ASSERT_EQ(run("bake " + recipe() + " -q -j2 -o " + c).code, 0);
-  for (const char* name : {"dfg.tiff", "dfg.hdr", "dfg16.tiff", "g1.tiff", "g1.hdr"}) {
+  for (const char* name : {"dfg.tiff", "dfg.hdr", "dfg16.tiff", "eavg.tiff", "eavg.hdr"}) {
     const std::string bytes = read_file(fs::path(a) / name);
     EXPECT_FALSE(bytes.empty()) << name;
     EXPECT_EQ(bytes, read_file(fs::path(b) / name)) << name << ": -j1 and -j2 differ";
@@ -257,9 +265,14 @@ TEST_F(ImageOutputs, ValuesReadBackByOpenImageIoMatchAndBytesAreReproducible) {
   }
   const Image exr16 = read_image(a + "/dfg16.exr"), tiff16 = read_image(a + "/dfg16.tiff");
   for (size_t i = 0; i < exr16.pixels.size(); ++i) EXPECT_NEAR(tiff16.pixels[i], std::round(exr16.pixels[i] * 65535) / 65535, 1e-7);
-  const Image g1 = read_image(a + "/g1.hdr");
-  EXPECT_EQ(g1.at(3, 0, 0), g1.at(3, 0, 1)) << "a 1-channel table is grey";
-  EXPECT_EQ(g1.at(3, 0, 0), g1.at(3, 0, 2));
+  const Image eavg = read_image(a + "/eavg.hdr");
+  EXPECT_EQ(eavg.at(3, 0, 0), eavg.at(3, 0, 1)) << "a 1-channel table is grey";
+  EXPECT_EQ(eavg.at(3, 0, 0), eavg.at(3, 0, 2));
+  // Half storage: a half TIFF (16-bit floats) holding the EXR's halves.
+  auto half_tiff = OIIO::ImageInput::open(a + "/eavg.tiff");
+  ASSERT_TRUE(half_tiff);
+  EXPECT_EQ(half_tiff->spec().format, OIIO::TypeHalf);
+  EXPECT_EQ(read_image(a + "/eavg.tiff").pixels, read_image(a + "/eavg.exr").pixels);
   // inspect and diff of our TIFF: described (kind, channels), equal to the EXR as it stands.
   Result r = run("inspect " + a + "/dfg.tiff");
   EXPECT_NE(r.out.find("dfg table 'dfg'"), std::string::npos) << r.out;

@@ -54,10 +54,12 @@ TEST(Srgb, CurveAndItsSlope) {
   EXPECT_NEAR(linear_to_srgb(srgb_to_linear(0.73)), 0.73, 1e-12);
   const double h = 1e-6;
   EXPECT_NEAR(srgb_slope(0.6), (srgb_to_linear(0.6 + h) - srgb_to_linear(0.6 - h)) / (2 * h), 1e-6);
-  // 8-bit sRGB at linear 0.5 (encoded 0.735): a step of 1/255 moves it by ~2.1/255 in linear terms.
+  // 8-bit sRGB at linear 0.5 (encoded 0.7354, slope 1.517 there, 1.539 two steps above): a step
+  // of 1/255 moves it by ~1.54/255 in linear terms; the allowance is two such steps.
   const double a = rounding_allowance(PixelType::unorm16, PixelType::unorm8, 0.5, 0.5, true);
-  EXPECT_GT(a, 2 * 2.0 / 255);
-  EXPECT_LT(a, 2 * 2.2 / 255);
+  EXPECT_NEAR(linear_to_srgb(0.5), 0.735357, 1e-6);
+  EXPECT_GT(a, 2 * 1.517 / 255);
+  EXPECT_LT(a, 2 * 1.545 / 255);
   EXPECT_LT(rounding_allowance(PixelType::unorm16, PixelType::unorm8, 0.001, 0.001, true), 2 / 255.0 / 12);
 }
 

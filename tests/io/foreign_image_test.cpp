@@ -9,6 +9,8 @@
 #include "brdfbake/io/diff.h"
 #include "brdfbake/io/reader.h"
 #include "io/foreign_image.h"
+#include "io/image_file.h"
+#include "platform/atomic_file.h"
 
 namespace brdfbake {
 namespace {
@@ -122,6 +124,25 @@ TEST(ForeignImage, DescriptionTextRoundTrips) {
   EXPECT_EQ(back[1], keys[0]);
   EXPECT_EQ(back[2], keys[1]);
   EXPECT_EQ(expand_description({{"ImageDescription", "{\"other\": \"x\"}"}}).size(), 1u);
+}
+
+}  // namespace
+}  // namespace brdfbake
+
+namespace brdfbake {
+namespace {
+
+TEST(ImageFile, WhatTiffAndHdrCannotHoldIsNamed) {
+  Table t = make_table("lut", "test", generic_axes(2, 2, 1), {{"A", ""}, {"B", ""}, {"C", ""}, {"D", ""}});
+  EXPECT_EQ(image_file_problem(t, Format::tiff), "");
+  EXPECT_NE(image_file_problem(t, Format::hdr).find("table 'lut': a Radiance HDR file holds R, G, B: not 4 channels"), std::string::npos);
+  t = make_table("lut", "test", generic_axes(2, 2, 1), {{"A", ""}, {"B", ""}});
+  t.values[3] = -0.25;
+  EXPECT_NE(image_file_problem(t, Format::hdr).find("no negative value: channel B is -0.25 at texel 1, 0"), std::string::npos)
+      << image_file_problem(t, Format::hdr);
+  EXPECT_THROW(image_file_bytes(t, Format::hdr), OutputError);
+  t = make_table("vol", "test", generic_axes(2, 2, 2), {{"A", ""}});
+  EXPECT_NE(image_file_problem(t, Format::tiff).find("not 3-D"), std::string::npos);
 }
 
 }  // namespace

@@ -69,6 +69,17 @@ struct Bytes {
 
 }  // namespace
 
+std::string image_signature(const std::string& head) {
+  const auto starts = [&](const char* magic, size_t n) { return head.size() >= n && std::memcmp(head.data(), magic, n) == 0; };
+  if (starts("\x89PNG\r\n\x1a\n", 8)) return "png";
+  if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return "tiff";  // classic and BigTIFF
+  if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return "hdr";
+  if (starts("DDS ", 4)) return "dds";
+  if (starts("\xff\xd8\xff", 3)) return "jpeg";
+  if (starts("BM", 2)) return "bmp";
+  return "";
+}
+
 std::string description_text(const std::vector<std::pair<std::string, std::string>>& keys) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [k, v] : keys) j[k] = v;

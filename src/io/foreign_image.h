@@ -23,6 +23,10 @@ struct ForeignImage {
   std::vector<float> pixels;
 };
 
+/// "png", "tiff", "hdr", "dds", "jpeg" or "bmp" by a file's first bytes (at least 10 of them,
+/// if it has them), else "": only a file that starts like an image is handed to the module.
+std::string image_signature(const std::string& head);
+
 /// Decodes `bytes` (the file `path`, for messages and the reader's choice by extension). A header
 /// stating more than max_table_bytes of floats is refused before anything is allocated. Throws
 /// ReadError "PATH: ..." (one line), or the module's UserError naming PATH when it is missing.

@@ -19,7 +19,7 @@ namespace brdfbake {
 namespace {
 
 constexpr char prefix[] = "brdfbake:";
-constexpr uint64_t magic_bytes = 12;  ///< KTX2's identifier; EXR's magic is the first 4
+constexpr uint64_t magic_bytes = 12;  ///< KTX2's identifier; EXR's magic is the first 4, Radiance's "#?RADIANCE" 10
 
 /// The axis described by the keys "brdfbake:axis.K.*", or `fallback` if they are absent or invalid.
 Axis axis_from(const std::map<std::string, std::string>& k, const std::string& key, const Axis& fallback) {
@@ -169,7 +169,11 @@ Table read_table(const std::string& path, ReadFacts* facts) {
   try {
     InputFile file(path, "the table file");
     // The first bytes decide before the rest is read: /dev/zero is refused here, not at 2 GiB.
-    found.format = format_of_bytes(file.read_to(magic_bytes));
+    const std::string head = file.read_to(magic_bytes);
+    found.format = format_of_bytes(head);
+    if (found.format.empty() && image_signature(head).empty()) {
+      throw ReadError(path + ": not an EXR or KTX2 file, nor an image OpenImageIO reads (PNG, TIFF, HDR, DDS, JPEG, BMP)");
+    }
     // A table's values are at most max_table_bytes; a file holds them and its header.
     const std::string bytes = file.read_all(max_table_bytes + (uint64_t(1) << 20));
     if (found.format.empty()) {

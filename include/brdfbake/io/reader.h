@@ -47,8 +47,9 @@ struct ReadFacts {
 /// the readers give a file without a self-description.
 std::vector<Axis> generic_axes(int w, int h, int d);
 
-/// Reads an EXR or KTX2 file (by its first bytes) into a Table; any other image (PNG, TIFF, HDR,
-/// DDS, JPEG, ...) through the OpenImageIO module, loaded only then (without it: UserError naming
+/// Reads an EXR or KTX2 file (by its first bytes) into a Table; a file starting like another
+/// image (PNG, TIFF, HDR, DDS, JPEG, BMP: io/foreign_image.h's image_signature) through the
+/// OpenImageIO module, loaded only then; anything else is refused by its first bytes (without it: UserError naming
 /// the file and what to install). A foreign image's channels keep the file's names (R, G, B, A);
 /// its string attributes (PNG text chunks, TIFF ImageDescription written by brdfbake) are its
 /// self-description. With brdfbake's attributes the

@@ -95,7 +95,7 @@ std::vector<Case> cases() {
        bake, Class::recipe, "the Charlie NDF has no sampler"},
       {"samples not a multiple of replicas", dfg + "size = [8, 8]\nmethod = \"mc\"\nsamples = 1001\n", bake, Class::recipe,
        "not a multiple of replicas"},
-      {"unknown format", dfg + "size = [8, 8]\nformats = [\"tiff\"]\n", bake, Class::recipe, "lists 'tiff'"},
+      {"unknown format", dfg + "size = [8, 8]\nformats = [\"webp\"]\n", bake, Class::recipe, "lists 'webp'"},
       {"format twice", dfg + "size = [8, 8]\nformats = [\"exr\", \"exr\"]\n", bake, Class::recipe, "lists 'exr' twice"},
       {"lookup tolerance without auto size", dfg + "size = [8, 8]\nlookup_tolerance = 1e-3\n", bake, Class::recipe,
        "applies only to size = \"auto\""},

@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nprecision = \"double\"\n",
                   "bad.toml:5: key 'precision' in table 'a' is 'double', expected half, float, unorm16 or unorm8"},
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nformats = [\"jpg\"]\n",
-                  "bad.toml:5: key 'formats' in table 'a' lists 'jpg', expected exr, ktx2, header, inc, png, png16, glsl or hlsl"},
+                  "bad.toml:5: key 'formats' in table 'a' lists 'jpg', expected exr, ktx2, header, inc, png, png16, glsl, hlsl, tiff, hdr or sheet"},
         BadRecipe{"[[table]\nname = \"a\"\n", "bad.toml:1: invalid TOML: Error while parsing table header: expected ']', saw '\\n'"},
         BadRecipe{"[[table]]\nname = \"a\"\nkind = \"dfg\"\nsize = [16, 16]\nsampler = \"ndf\"\n",
                   "bad.toml:5: key 'sampler' in table 'a' applies only to method = \"mc\""},

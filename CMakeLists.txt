@@ -78,6 +78,7 @@ add_library(brdfbake_core
   src/io/manifest.cpp
   src/io/inspect.cpp
   src/io/diff.cpp
+  src/io/diff_heatmap.cpp
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp

@@ -69,6 +69,10 @@ add_library(brdfbake_core
   src/io/ktx2.cpp
   src/io/c_header.cpp
   src/io/preview.cpp
+  src/io/display_png.cpp
+  src/io/value_scale.cpp
+  src/io/canvas.cpp
+  src/io/diff_heatmap.cpp
   src/io/data_png.cpp
   src/io/shader_code.cpp
   src/io/shader_apply.cpp
@@ -78,7 +82,6 @@ add_library(brdfbake_core
   src/io/manifest.cpp
   src/io/inspect.cpp
   src/io/diff.cpp
-  src/io/diff_heatmap.cpp
   src/io/check.cpp
   src/io/report.cpp
   src/io/writer.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "platform/image_module.h"
 
 namespace brdfbake::cli {
 
@@ -41,6 +42,7 @@ int report_diff(const PathDiff& d, bool json) {
 }
 
 int run_diff(const DiffCommand& o) {
+  if (!o.heatmap.empty()) image_module("diff --heatmap");  // without the module: exit 2 before any work
   const PathDiff d = diff_paths(o.golden, o.candidate, o.tolerance);
   if (!o.heatmap.empty()) {
     if (d.tables.size() != 1 || !d.tables[0].mismatches.empty()) {

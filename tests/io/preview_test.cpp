@@ -20,6 +20,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "../preview/png_reader.h"
 #include "platform/atomic_file.h"
 #include "brdfbake/io/preview.h"
 #include "brdfbake/tables/bake.h"
@@ -34,55 +35,9 @@ namespace {
 const std::string project_config = BRDFBAKE_SOURCE_DIR "/configs/ocio/config.ocio";
 const std::string gamma_config = BRDFBAKE_PREVIEW_TEST_DATA "/gamma22.ocio";
 
-using Rgb = std::array<int, 3>;
-
-/// A PNG as libpng reads it, without transformations.
-struct Png {
-  int width = 0, height = 0, bit_depth = 0, color_type = -1;
-  bool srgb = false;
-  std::vector<uint8_t> rgb;
-  std::map<std::string, std::string> text;
-  Rgb at(int x, int y) const {
-    const size_t i = (size_t(y) * width + x) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-  }
-};
-
-/// libpng's errors longjmp here: nothing in this function needs a destructor.
-bool read_into(png_structp png, png_infop info, FILE* f) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, f);
-  png_read_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  return true;
-}
-
-void copy_out(png_structp png, png_infop info, Png& out) {
-  out.width = static_cast<int>(png_get_image_width(png, info));
-  out.height = static_cast<int>(png_get_image_height(png, info));
-  out.bit_depth = png_get_bit_depth(png, info);
-  out.color_type = png_get_color_type(png, info);
-  out.srgb = png_get_valid(png, info, PNG_INFO_sRGB) != 0;
-  png_bytepp rows = png_get_rows(png, info);
-  const size_t row_bytes = png_get_rowbytes(png, info);
-  for (int y = 0; y < out.height; ++y) out.rgb.insert(out.rgb.end(), rows[y], rows[y] + row_bytes);
-  png_textp texts = nullptr;
-  const int n = png_get_text(png, info, &texts, nullptr);
-  for (int i = 0; i < n; ++i) out.text[texts[i].key] = texts[i].text;
-}
-
-std::optional<Png> read_png(const fs::path& path) {
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return std::nullopt;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  const bool ok = read_into(png, info, f);
-  std::fclose(f);
-  Png out;
-  if (ok) copy_out(png, info, out);
-  png_destroy_read_struct(&png, &info, nullptr);
-  if (!ok) return std::nullopt;
-  return out;
-}
+using test::Png;
+using test::read_png;
+using test::Rgb;
 
 std::string file_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -227,14 +182,15 @@ TEST_F(Preview, DefaultDfgEqualsOcioProcessorOfNormalisedValues) {
   int mismatches = 0, blue = 0;
   for (int y = 0; y < png.height; ++y) {
     for (int x = 0; x < png.width; ++x) {
-      const Rgb want = expected[(y / 2) * t.width() + x / 2];
+      const Rgb want = expected[(127 - y / 2) * t.width() + x / 2];  // row 0 at the bottom
       mismatches += png.at(x, y) != want;
     }
   }
   EXPECT_EQ(mismatches, 0);
   for (const Rgb& p : expected) blue += p[2] != 0;
   EXPECT_EQ(blue, 0);  // two channels: R = A, G = B, B = 0
-  EXPECT_EQ(png.at(255, 0)[0], 255);  // A is largest at NoV = 1, the lowest roughness (top right)
+  EXPECT_EQ(png.at(255, 255)[0], 255);  // A is largest at NoV = 1, the lowest roughness (bottom right)
+  EXPECT_LT(png.at(255, 0)[0], 255);
 }
 
 TEST_F(Preview, DfgPixelsFollowTheSrgbCurve) {
@@ -245,7 +201,7 @@ TEST_F(Preview, DfgPixelsFollowTheSrgbCurve) {
   for (int y = 0; y < 128; ++y) {
     for (int x = 0; x < 128; ++x) {
       const int want = static_cast<int>(std::lround(255 * srgb_encode(a[y * 128 + x])));
-      worst = std::max(worst, std::abs(png.at(2 * x, 2 * y)[0] - want));
+      worst = std::max(worst, std::abs(png.at(2 * x, 2 * (127 - y))[0] - want));
     }
   }
   EXPECT_LE(worst, 1);  // OCIO's curve is continuous at the break, the standard's nearly so
@@ -311,14 +267,16 @@ TEST_F(Preview, TextChunksCarryAxisDirectionsNameKindAndNotData) {
   EXPECT_EQ(m.at("brdfbake:preview"), "a preview, not data");
   EXPECT_NE(m.at("Description").find("not data"), std::string::npos);
   EXPECT_EQ(m.at("brdfbake:image.left_to_right"),
-            "x axis NoV (mu = NoV) at texel centres (i + 0.5) / 128: sample i in pixel columns 2i to 2i + 1");
-  EXPECT_EQ(m.at("brdfbake:image.top_to_bottom"),
-            "y axis roughness (alpha = r^2) at texel centres (i + 0.5) / 128: sample i in pixel rows 2i to 2i + 1; "
-            "row 0 (the lowest roughness) at the top, as in the EXR files");
+            "x axis NoV (mu = NoV) at texel centres (i + 0.5) / 128: the i-th lowest NoV in pixel columns 2i to 2i + 1; "
+            "file column 0 = NoV 0.003906, drawn at the left");
+  EXPECT_EQ(m.at("brdfbake:image.bottom_to_top"),
+            "y axis roughness (alpha = r^2) at texel centres (i + 0.5) / 128: increasing upward, as in a plot: the i-th "
+            "lowest roughness in pixel rows 2i to 2i + 1 counted from the bottom; file row 0 = r 0.003906, drawn at the bottom");
+  EXPECT_EQ(m.count("brdfbake:image.top_to_bottom"), 0u);
   EXPECT_EQ(m.at("brdfbake:image.scale"), "nearest neighbour: each sample is a block of 2 x 2 pixels");
   EXPECT_EQ(m.count("brdfbake:image.slices"), 0u);
-  EXPECT_EQ(m.at("brdfbake:channel.R").rfind("A, shown as (v - min) / (max - min) with min = ", 0), 0u);
-  EXPECT_EQ(m.at("brdfbake:channel.G").rfind("B, shown as (v - min) / (max - min) with min = ", 0), 0u);
+  EXPECT_EQ(m.at("brdfbake:channel.R").rfind("A, drawn as its position 0..1 on a linear scale: linear from ", 0), 0u);
+  EXPECT_EQ(m.at("brdfbake:channel.G").rfind("B, drawn as its position 0..1 on a linear scale: linear from ", 0), 0u);
   EXPECT_EQ(m.at("brdfbake:channel.B"), "0 (the table has 2 channels)");
   EXPECT_EQ(m.at("brdfbake:colour"),
             "OpenColorIO config 'brdfbake' (config.ocio): scene_linear to display 'sRGB', view 'Standard'; tagged sRGB");
@@ -335,14 +293,14 @@ TEST_F(Preview, SmallTableIsEnlargedByNearestNeighbour) {
   EXPECT_EQ(png.width, 512);
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 8; ++x) {
-      const Rgb corner = png.at(64 * x, 64 * y);
-      EXPECT_EQ(png.at(64 * x + 63, 64 * y + 63), corner);
+      const Rgb corner = png.at(64 * x, 64 * (3 - y));  // row 0 at the bottom
+      EXPECT_EQ(png.at(64 * x + 63, 64 * (3 - y) + 63), corner);
       EXPECT_TRUE(corner[0] == corner[1] && corner[1] == corner[2]);  // one channel: grey
     }
   }
-  EXPECT_EQ(png.at(0, 0)[0], 0);       // row 0 at the top holds the smallest value
-  EXPECT_EQ(png.at(511, 255)[0], 255);  // the largest at the bottom right
-  EXPECT_LT(png.at(511, 0)[0], png.at(0, 255)[0]);
+  EXPECT_EQ(png.at(0, 255)[0], 0);    // row 0, at the bottom, holds the smallest value
+  EXPECT_EQ(png.at(511, 0)[0], 255);  // the largest at the top right
+  EXPECT_LT(png.at(511, 255)[0], png.at(0, 0)[0]);
 }
 
 TEST_F(Preview, OneDimensionalTableIsAStrip) {
@@ -354,9 +312,9 @@ TEST_F(Preview, OneDimensionalTableIsAStrip) {
   EXPECT_EQ(png.height, 256);
   EXPECT_EQ(png.width, 1024);
   for (int x = 0; x < png.width; x += 7) EXPECT_EQ(png.at(x, 0), png.at(x, 255)) << x;
-  EXPECT_EQ(png.text.at("brdfbake:image.top_to_bottom"), "nothing: a 1-D table, every row the same");
+  EXPECT_EQ(png.text.at("brdfbake:image.bottom_to_top"), "nothing: a 1-D table, every row the same");
   EXPECT_EQ(png.text.at("brdfbake:image.left_to_right").rfind("x axis roughness (alpha = r^2)", 0), 0u);
-  EXPECT_EQ(png.text.at("brdfbake:channel.grey").rfind("R = G = B = E_avg, shown as", 0), 0u);
+  EXPECT_EQ(png.text.at("brdfbake:channel.grey").rfind("R = G = B = E_avg, drawn as its position 0..1 on a", 0), 0u);
 }
 
 TEST_F(Preview, ThreeDimensionalTableShowsItsSlicesSideBySide) {
@@ -375,18 +333,22 @@ TEST_F(Preview, ThreeDimensionalTableShowsItsSlicesSideBySide) {
   }
   const Png png = preview(t, {"", "sRGB", "Raw"});  // Raw: the normalised values themselves
   EXPECT_EQ(png.height, 256);  // 4 rows of 64 pixels
-  EXPECT_EQ(png.width, 3 * 4 * 64);
+  EXPECT_EQ(png.width, 3 * 4 * 64 + 2 * 16);  // two white gaps of 16 pixels between the slices
   for (int z = 0; z < 3; ++z) {
     for (int y = 0; y < 4; ++y) {
       for (int x = 0; x < 4; ++x) {
         const Rgb want{int(std::lround(255 * z / 2.0)), int(std::lround(255 * x / 3.0)), int(std::lround(255 * y / 3.0))};
-        EXPECT_EQ(png.at(64 * (4 * z + x) + 32, 64 * y + 32), want) << x << " " << y << " " << z;
+        EXPECT_EQ(png.at((256 + 16) * z + 64 * x + 32, 64 * (3 - y) + 32), want) << x << " " << y << " " << z;
       }
     }
   }
+  for (int z = 0; z < 2; ++z) {
+    for (int x = 256; x < 256 + 16; ++x) EXPECT_EQ(png.at((256 + 16) * z + x, 100), (Rgb{255, 255, 255})) << z << " " << x;
+  }
   EXPECT_EQ(png.text.at("brdfbake:image.slices"),
-            "z axis F0 (F0 = F0) at texel centres (i + 0.5) / 3: the slices side by side, slice i in pixel "
-            "columns 256i to 256i + 255, slice 0 (the lowest F0) at the left");
+            "z axis F0 (F0 = F0) at texel centres (i + 0.5) / 3: the slices side by side, the i-th lowest F0 from "
+            "pixel column 272i, each 256 wide, with white gaps of 16 columns between them; file slice 0 = F0 0.1667, "
+            "drawn at the left");
   EXPECT_NE(png.text.at("brdfbake:image.left_to_right").find("of its slice"), std::string::npos);
 }
 

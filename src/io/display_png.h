@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Pictures for people, shared by the preview, the sheet and the diff heatmap: scene-linear RGB
+// through an OpenColorIO display and view, then an 8-bit PNG with an sRGB chunk (when the display
+// is sRGB) and text chunks, written with fixed settings so that the same picture gives the same
+// bytes. The colour config is PreviewOptions::config, else $OCIO, else the project's
+// configs/ocio/config.ocio (sRGB display, Standard view: the sRGB curve).
+#pragma once
+
+#include <OpenColorIO/OpenColorIO.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "brdfbake/io/preview.h"
+
+namespace brdfbake {
+
+/// A reason a picture cannot be made; its writer names the file in the OutputError.
+struct PictureProblem : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Float RGB pixels, row by row, top row first.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+/// A PNG's text chunks, in order.
+using Texts = std::vector<std::pair<std::string, std::string>>;
+
+/// How scene-linear values reach the display.
+struct DisplayConversion {
+  OCIO_NAMESPACE::ConstCPUProcessorRcPtr cpu;
+  bool srgb = false;   ///< tag the PNG sRGB
+  std::string colour;  ///< what was done, for brdfbake:colour
+
+  /// Converts `image` (scene-linear) to display values, in place.
+  void apply(RgbImage& image) const;
+};
+
+/// The conversion PreviewOptions ask for. Errors are about the config: OutputError naming it.
+DisplayConversion display_conversion(const PreviewOptions& o);
+
+/// Display value v as 8 bits: round(255 v), v clamped to [0, 1].
+uint8_t quantised(float v);
+
+/// The 8-bit RGB PNG of display values `image`; throws PictureProblem if libpng fails.
+std::string display_png(const RgbImage& image, const Texts& texts, bool srgb);
+
+}  // namespace brdfbake

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -106,14 +107,26 @@ std::vector<double> normalised_channel(const Table& t, int c) {
   return v;
 }
 
-/// The pixel values OCIO gives the table: its normalised channels, 2 channels as R, G with B = 0,
-/// through the config's processor for (display, view), then round(255 v).
+/// Channel c of a 2-D table on a log scale from the 1st percentile (nearest rank) of its positive
+/// values to its max, clamped: how a channel of mostly small values (dfg's B) is shown.
+std::vector<double> log_channel(const Table& t, int c) {
+  std::vector<double> v, positive;
+  for (size_t i = c; i < t.values.size(); i += t.channel_count()) v.push_back(t.values[i]);
+  std::copy_if(v.begin(), v.end(), std::back_inserter(positive), [](double x) { return x > 0; });
+  std::sort(positive.begin(), positive.end());
+  const double hi = positive.back(), lo = std::max(positive[size_t(std::lround(0.01 * double(positive.size() - 1)))], hi * 1e-6);
+  for (double& x : v) x = std::clamp(std::log(std::max(x, lo) / lo) / std::log(hi / lo), 0.0, 1.0);
+  return v;
+}
+
+/// The pixel values OCIO gives the default dfg table: A normalised, B on its log scale, as R, G
+/// with B = 0, through the config's processor for (display, view), then round(255 v).
 std::vector<Rgb> ocio_expectation(const Table& t, const std::string& config_file, const char* display,
                                   const char* view) {
   const int samples = t.width() * t.height();
   std::vector<float> rgb(size_t(samples) * 3, 0.0f);
   for (int c = 0; c < t.channel_count(); ++c) {
-    const std::vector<double> v = normalised_channel(t, c);
+    const std::vector<double> v = c == 0 ? normalised_channel(t, c) : log_channel(t, c);
     for (int i = 0; i < samples; ++i) rgb[i * 3 + c] = static_cast<float>(v[i]);
   }
   const OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(config_file.c_str());
@@ -173,7 +186,7 @@ TEST(PreviewConfig, ProjectConfigIsValidWithSrgbStandardAndRaw) {
   EXPECT_NO_THROW(OCIO::Config::CreateFromFile(gamma_config.c_str())->validate());
 }
 
-TEST_F(Preview, DefaultDfgEqualsOcioProcessorOfNormalisedValues) {
+TEST_F(Preview, DefaultDfgEqualsOcioProcessorOfItsScaledValues) {
   const Table t = default_dfg();
   const Png png = preview(t);
   ASSERT_EQ(png.width, 256);  // 128 samples, enlarged 2x to reach 256
@@ -276,7 +289,7 @@ TEST_F(Preview, TextChunksCarryAxisDirectionsNameKindAndNotData) {
   EXPECT_EQ(m.at("brdfbake:image.scale"), "nearest neighbour: each sample is a block of 2 x 2 pixels");
   EXPECT_EQ(m.count("brdfbake:image.slices"), 0u);
   EXPECT_EQ(m.at("brdfbake:channel.R").rfind("A, drawn as its position 0..1 on a linear scale: linear from ", 0), 0u);
-  EXPECT_EQ(m.at("brdfbake:channel.G").rfind("B, drawn as its position 0..1 on a linear scale: linear from ", 0), 0u);
+  EXPECT_EQ(m.at("brdfbake:channel.G").rfind("B, drawn as its position 0..1 on a log scale: log10 from ", 0), 0u);
   EXPECT_EQ(m.at("brdfbake:channel.B"), "0 (the table has 2 channels)");
   EXPECT_EQ(m.at("brdfbake:colour"),
             "OpenColorIO config 'brdfbake' (config.ocio): scene_linear to display 'sRGB', view 'Standard'; tagged sRGB");
@@ -350,6 +363,20 @@ TEST_F(Preview, ThreeDimensionalTableShowsItsSlicesSideBySide) {
             "pixel column 272i, each 256 wide, with white gaps of 16 columns between them; file slice 0 = F0 0.1667, "
             "drawn at the left");
   EXPECT_NE(png.text.at("brdfbake:image.left_to_right").find("of its slice"), std::string::npos);
+}
+
+TEST_F(Preview, LambdaIsShownOnALogScaleSoThatMoreThanOneColumnIsSeen) {
+  Job spec;
+  spec.kind = &kind_named("g1");
+  spec.name = "g1";
+  spec.size = {32, 32};
+  const Png png = preview(bake(spec));
+  EXPECT_EQ(png.text.at("brdfbake:channel.R").rfind("Lambda, drawn as its position 0..1 on a log scale: log10 from ", 0), 0u)
+      << png.text.at("brdfbake:channel.R");
+  // On min..max every column but the first (NoV 1/64) would be below 1/10 of the red range.
+  int lit = 0;
+  for (int x = 0; x < png.width; x += png.width / 32) lit += png.at(x, png.height / 2)[0] > 64;
+  EXPECT_GT(lit, 16);
 }
 
 TEST_F(Preview, BytesAreDeterministic) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
@@ -141,10 +142,21 @@ TEST(SheetLayout, ColourBarEndsAreTheColourMapsEndsAndRangesTheTables) {
     const std::string name = t.channels[b.channel].name;
     const std::vector<double> v = channel_values(t, b.channel);
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-    EXPECT_EQ(png.text.at("brdfbake:sheet.channel." + name + ".scale").rfind("linear: ", 0), 0u);
+    // A spans its range (linear: min..max); B, mostly small, is log from the 1st percentile of
+    // its positive values (nearest rank) to its max.
+    const std::string scale = png.text.at("brdfbake:sheet.channel." + name + ".scale");
     const auto [shown_lo, shown_hi] = two_numbers(png.text.at("brdfbake:sheet.channel." + name + ".range"));
-    EXPECT_DOUBLE_EQ(shown_lo, *lo) << name;
     EXPECT_DOUBLE_EQ(shown_hi, *hi) << name;
+    if (name == "A") {
+      EXPECT_EQ(scale.rfind("linear: ", 0), 0u) << scale;
+      EXPECT_DOUBLE_EQ(shown_lo, *lo) << name;
+    } else {
+      EXPECT_EQ(scale.rfind("log: ", 0), 0u) << scale;
+      std::vector<double> positive;
+      std::copy_if(v.begin(), v.end(), std::back_inserter(positive), [](double x) { return x > 0; });
+      std::sort(positive.begin(), positive.end());
+      EXPECT_DOUBLE_EQ(shown_lo, positive[size_t(std::lround(0.01 * double(positive.size() - 1)))]) << name;
+    }
     EXPECT_EQ(png.text.at("brdfbake:sheet.channel." + name + ".bar").rfind(box_text(b.bar), 0), 0u);
   }
   EXPECT_EQ(png.text.at("brdfbake:sheet.channel.A.panel"), box_text(l.panels[0].plot));
@@ -302,6 +314,7 @@ TEST(ValueScale, ChoosesLinearLogOrPercentile) {
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(t[k], 0.2 * k, 1e-12);
   const ValueScale l = log_scale({1e-3, 62.5}, 1e-3, 62.5);
   EXPECT_EQ(ticks(l, 5), (std::vector<double>{1e-3, 1e-2, 1e-1, 1, 10}));
-  EXPECT_EQ(tick_label(1e-3), "1e-03");
+  EXPECT_EQ(tick_label(1e-3), "0.001");
+  EXPECT_EQ(tick_label(2e-5), "2e-05");
   EXPECT_EQ(tick_label(62.5), "62.5");
 }

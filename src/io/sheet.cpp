@@ -22,12 +22,14 @@ namespace {
 constexpr int margin = 24, title_size = 20, note_size = 13, channel_size = 16, meaning_size = 12;
 constexpr int tick_size = 12, name_size = 14, slice_gap = 16, group_gap = 28, bar_width = 16, tick_length = 4;
 constexpr int cap_height = 10;  // the triangle marking a clipped end of a colour bar
+constexpr int max_columns = 8;  // slices of a 3-D table per row
+constexpr int line_width = 2;   // a 1-D table's line plot
 
-/// Pixels per sample: a 2-D panel's long side about 320 pixels, a 3-D slice's 160, a 1-D strip
-/// 640 wide and 48 tall.
+/// Pixels per sample: a 2-D panel's long side about 320 pixels, a 3-D slice's 160; a 1-D table
+/// is a line plot 640 wide and 200 tall (its one "row" of samples that tall).
 std::pair<int, int> blocks(const Table& t) {
   auto per = [](int target, int n) { return std::max(1, (target + n - 1) / n); };
-  if (t.dimensions() == 1) return {per(640, t.width()), 48};
+  if (t.dimensions() == 1) return {per(640, t.width()), 200};
   const int s = per(t.dimensions() == 3 ? 160 : 320, std::max(t.width(), t.height()));
   return {s, s};
 }
@@ -95,13 +97,18 @@ struct Builder {
   int plot_width() const { return l.block_x * t().width(); }
   int plot_height() const { return l.block_y * t().height(); }
   int slices() const { return t().depth(); }
+  int columns() const { return std::min(slices(), max_columns); }
+  bool line_plot() const { return t().dimensions() == 1; }
+  /// The y axis's ticks: (label, pixel row) for a plot whose bottom row is `bottom`; the value
+  /// axis of a line plot, else the table's y axis.
+  std::vector<std::pair<std::string, int>> y_ticks(int c, const Box& plot) const;
 
   std::vector<std::string> bar_labels(int c) const;
-  int y_axis_width() const;
+  int y_axis_width(int c) const;
   int group_width(int c) const;
   int group(int c, int gx, int gy);  // returns the group's height
   void x_axis(const Box& plot);
-  void y_axis(const Box& plot, int gx);
+  void y_axis(int c, const Box& plot, int gx);
   void bar(int c, const Box& plot);
 };
 
@@ -113,17 +120,35 @@ std::vector<std::string> Builder::bar_labels(int c) const {
   return labels;
 }
 
-int Builder::y_axis_width() const {
-  if (t().dimensions() == 1) return 8;
+std::vector<std::pair<std::string, int>> Builder::y_ticks(int c, const Box& plot) const {
+  std::vector<std::pair<std::string, int>> out;
+  if (line_plot()) {
+    const ValueScale& v = s.scales[c];
+    for (double tick : ticks(v, std::max(2, plot.height() / 40))) {
+      out.push_back({tick_label(tick), plot.y1 - 1 - int(std::lround(v.position(tick) * (plot.height() - 1)))});
+    }
+    return out;
+  }
+  const Axis& a = t().axes[1];
+  for (double v : ticks(edge_range(a), std::max(2, plot.height() / 50))) {
+    const int y = plot.y1 - int(std::lround((sample_position(a, v) + 0.5) * l.block_y));
+    if (y >= plot.y0 && y <= plot.y1) out.push_back({tick_label(v), std::max(y, plot.y0)});
+  }
+  return out;
+}
+
+int Builder::y_axis_width(int c) const {
   int widest = 0;
-  for (double v : ticks(edge_range(t().axes[1]), std::max(2, plot_height() / 50))) widest = std::max(widest, text_width(tick_label(v), tick_size));
+  for (const auto& [text, y] : y_ticks(c, {0, 0, plot_width(), plot_height()})) widest = std::max(widest, text_width(text, tick_size));
   return name_size + 8 + widest + tick_length + 6;
 }
 
 int Builder::group_width(int c) const {
+  const int panels = y_axis_width(c) + columns() * plot_width() + (columns() - 1) * slice_gap;
+  if (line_plot()) return panels;  // no colour bar: the value axis is the scale
   int widest = text_width(s.scales[c].name(), tick_size);
   for (const std::string& b : bar_labels(c)) widest = std::max(widest, text_width(b, tick_size));
-  return y_axis_width() + slices() * plot_width() + (slices() - 1) * slice_gap + 20 + bar_width + tick_length + 4 + widest;
+  return panels + 20 + bar_width + tick_length + 4 + widest;
 }
 
 void Builder::x_axis(const Box& plot) {
@@ -136,15 +161,14 @@ void Builder::x_axis(const Box& plot) {
   }
 }
 
-void Builder::y_axis(const Box& plot, int gx) {
-  const Axis& a = t().axes[1];
-  for (double v : ticks(edge_range(a), std::max(2, plot.height() / 50))) {
-    const int y = plot.y1 - int(std::lround((sample_position(a, v) + 0.5) * l.block_y));
-    if (y < plot.y0 || y > plot.y1) continue;
-    l.marks.push_back({plot.x0 - 1 - tick_length, std::max(y, plot.y0), plot.x0 - 1, std::max(y, plot.y0) + 1});
-    right_aligned("y_tick", tick_label(v), tick_size, plot.x0 - 3 - tick_length, y);
+void Builder::y_axis(int c, const Box& plot, int gx) {
+  for (const auto& [text, y] : y_ticks(c, plot)) {
+    l.marks.push_back({plot.x0 - 1 - tick_length, y, plot.x0 - 1, y + 1});
+    right_aligned("y_tick", text, tick_size, plot.x0 - 3 - tick_length, y);
   }
-  const std::string name = named_symbol(a) == a.name ? a.name : a.name + " " + named_symbol(a);
+  const Axis& a = t().axes[line_plot() ? 0 : 1];
+  const std::string name = line_plot() ? t().channels[c].name + " (" + s.scales[c].name() + " scale)"
+                           : named_symbol(a) == a.name ? a.name : a.name + " " + named_symbol(a);
   const Box b = measured(name, name_size);
   label("y_name", name, name_size, gx + 2 - b.y0, (plot.y0 + plot.y1) / 2 + (b.x1 - b.x0) / 2, true);
 }
@@ -177,28 +201,30 @@ void Builder::bar(int c, const Box& plot) {
 }
 
 int Builder::group(int c, int gx, int gy) {
-  const int width = group_width(c), left = gx + y_axis_width();
+  const int width = group_width(c), left = gx + y_axis_width(c);
   label("channel", fitted(s.channel_titles[c], channel_size, width - (left - gx)), channel_size, left, gy + channel_size);
   label("meaning", fitted(s.channel_notes[c], meaning_size, width - (left - gx)), meaning_size, left, gy + channel_size + 18);
-  const int top = gy + channel_size + 18 + (slices() > 1 ? 28 : 12);
-  Box plot;
+  const int slice_title = slices() > 1 ? 28 : 12, top = gy + channel_size + 18 + slice_title;
+  const int row_pitch = plot_height() + 6 + tick_size + 8 + slice_title;
+  Box plot, first_row;
   for (int k = 0; k < slices(); ++k) {
-    const int x0 = left + k * (plot_width() + slice_gap);
-    plot = {x0, top, x0 + plot_width(), top + plot_height()};
-    l.panels.push_back({c, plot_index(slices() > 1 ? t().axes[2] : t().axes[0], k) * (slices() > 1), plot});
+    const int x0 = left + k % columns() * (plot_width() + slice_gap), y0 = top + k / columns() * row_pitch;
+    plot = {x0, y0, x0 + plot_width(), y0 + plot_height()};
+    if (k < columns()) first_row = plot;
+    l.panels.push_back({c, slices() > 1 ? plot_index(t().axes[2], k) : 0, plot});
     frame(plot);
     if (slices() > 1) {
       const Axis& z = t().axes[2];
       centred("slice", named_symbol(z) + " " + format_number(named_value(z, plot_index(z, k)), 4), note_size,
-              (plot.x0 + plot.x1) / 2, top - 8);
+              (plot.x0 + plot.x1) / 2, y0 - 8);
     }
     x_axis(plot);
-    if (k == 0 && t().dimensions() > 1) y_axis(plot, gx);
+    if (k % columns() == 0) y_axis(c, plot, gx);
   }
-  bar(c, plot);
+  if (!line_plot()) bar(c, first_row);
   const Axis& x = t().axes[0];
   const std::string x_name = (named_symbol(x) == x.name ? x.name : x.name + " " + named_symbol(x)) + " (" + x.mapping_text() + ")";
-  centred("x_name", x_name, name_size, (left + plot.x1) / 2, plot.y1 + 12 + tick_size + name_size);
+  centred("x_name", x_name, name_size, (left + first_row.x1) / 2, plot.y1 + 12 + tick_size + name_size);
   return plot.y1 + 20 + tick_size + name_size - gy;
 }
 
@@ -237,8 +263,29 @@ ChannelColours channel_colours(const Sheet& s, int c, int bar_rows) {
   return {{all.begin(), all.end() - bar_rows}, {all.end() - bar_rows, all.end()}};
 }
 
+/// A 1-D table's values as a line over its plot: between two samples' centres, each pixel column
+/// filled from the line's height there to the next column's, `line_width` pixels thick.
+void draw_line(Canvas& canvas, const Sheet& s, const SheetLayout& l, const SheetPanel& p) {
+  const Table& t = s.table;
+  const ValueScale& v = s.scales[p.channel];
+  auto height_at = [&](double k) {  // the line's pixel row at fractional plot-order sample k
+    const int k0 = std::clamp(int(std::floor(k)), 0, std::max(0, t.width() - 2)), k1 = std::min(k0 + 1, t.width() - 1);
+    const double a = v.position(t.at(plot_index(t.axes[0], k0), 0, p.channel));
+    const double b = v.position(t.at(plot_index(t.axes[0], k1), 0, p.channel));
+    return p.plot.y1 - 1 - (a + (b - a) * std::clamp(k - k0, 0.0, 1.0)) * (p.plot.height() - 1);
+  };
+  const Rgb ink = colour_map(s.colour_map, {0.25f}, needed_for)[0];
+  for (int px = p.plot.x0 + l.block_x / 2; px < p.plot.x1 - l.block_x / 2; ++px) {
+    const double k = (px - p.plot.x0 - l.block_x / 2.0) / l.block_x;
+    const double y0 = height_at(k), y1 = height_at(k + 1.0 / l.block_x);
+    const int top = int(std::floor(std::min(y0, y1))), bottom = int(std::ceil(std::max(y0, y1)));
+    canvas.fill({px, top - line_width / 2, px + 1, bottom + line_width / 2 + 1}, ink);
+  }
+}
+
 void draw_panel(Canvas& canvas, const Sheet& s, const SheetLayout& l, const SheetPanel& p, const ChannelColours& colours) {
   const Table& t = s.table;
+  if (t.dimensions() == 1) return draw_line(canvas, s, l, p);
   for (int py = p.plot.y0; py < p.plot.y1; ++py) {
     const int y = t.dimensions() > 1 ? plot_index(t.axes[1], (p.plot.y1 - 1 - py) / l.block_y) : 0;
     for (int px = p.plot.x0; px < p.plot.x1; px += l.block_x) {
@@ -269,11 +316,11 @@ RgbImage drawn(const Sheet& s, const SheetLayout& l) {
   Canvas canvas(l.width, l.height, white);
   for (int c = 0; c < s.table.channel_count(); ++c) {
     const auto bar = std::find_if(l.bars.begin(), l.bars.end(), [&](const SheetBar& b) { return b.channel == c; });
-    const ChannelColours colours = channel_colours(s, c, bar->bar.height());
+    const ChannelColours colours = channel_colours(s, c, bar == l.bars.end() ? 0 : bar->bar.height());
     for (const SheetPanel& p : l.panels) {
       if (p.channel == c) draw_panel(canvas, s, l, p, colours);
     }
-    draw_bar(canvas, *bar, colours);
+    if (bar != l.bars.end()) draw_bar(canvas, *bar, colours);
   }
   for (const Box& m : l.marks) canvas.fill(m, black);
   if (l.legend_swatch.width() > 0) canvas.fill(l.legend_swatch, s.marked_colour);
@@ -297,8 +344,13 @@ Texts layout_texts(const Sheet& s, const SheetLayout& l, const std::string& pref
   }
   for (const SheetBar& b : l.bars) {
     const ValueScale& v = s.scales[b.channel];
-    const std::string c = key + "channel." + t.channels[b.channel].name + ".";
-    m.push_back({c + "bar", box_text(b.bar) + "; top row " + format_number(v.hi, 17) + ", bottom row " + format_number(v.lo, 17)});
+    m.push_back({key + "channel." + t.channels[b.channel].name + ".bar",
+                 box_text(b.bar) + "; top row " + format_number(v.hi, 17) + ", bottom row " + format_number(v.lo, 17)});
+  }
+  for (int channel = 0; channel < t.channel_count(); ++channel) {
+    const ValueScale& v = s.scales[channel];
+    const std::string c = key + "channel." + t.channels[channel].name + ".";
+    if (t.dimensions() == 1) m.push_back({c + "line", "the values on the vertical axis, a line plot: top row " + format_number(v.hi, 17) + ", bottom row " + format_number(v.lo, 17)});
     m.push_back({c + "range", format_number(v.lo, 17) + " " + format_number(v.hi, 17)});
     m.push_back({c + "values", format_number(v.min, 17) + " " + format_number(v.max, 17)});
     m.push_back({c + "scale", v.name() + ": " + v.text()});

@@ -233,18 +233,29 @@ TEST(SheetLayout, ThreeDimensionalTableHasOneLabelledSlicePerIor) {
   }
 }
 
-TEST(SheetLayout, OneDimensionalTableIsAStripWithABar) {
+TEST(SheetLayout, OneDimensionalTableIsALinePlot) {
   const Table t = baked("eavg", {32});
   const SheetLayout l = layout_of(t);
   const Png png = written_sheet(t);
   EXPECT_EQ(png.width, l.width);
   EXPECT_EQ(png.height, l.height);
   ASSERT_EQ(l.panels.size(), 1u);
-  EXPECT_EQ(l.panels[0].plot.height(), 48);
-  EXPECT_EQ(l.panels[0].plot.width(), 32 * l.block_x);
+  EXPECT_TRUE(l.bars.empty());  // the value axis is the scale
+  const Box& p = l.panels[0].plot;
+  EXPECT_EQ(p.height(), 200);
+  EXPECT_EQ(p.width(), 32 * l.block_x);
+  EXPECT_NE(png.text.at("brdfbake:sheet.channel.E_avg.line").find("line plot"), std::string::npos);
   const ValueScale s = choose_scale(channel_values(t, 0));
-  for (int x : {0, 31}) expect_near(panel_pixel(png, l, l.panels[0], x, 0), map_colour("viridis", s.position(t.values[x])), "strip");
-  EXPECT_NE(png.at(l.panels[0].plot.x0 + 1, l.panels[0].plot.y0 + 1), png.at(l.panels[0].plot.x1 - 2, l.panels[0].plot.y0 + 1));
+  // E_avg falls with roughness: the line at the first sample's centre is high, at the last low,
+  // each where the scale puts the value (within the line's width), and white far from it.
+  for (int x : {0, 15, 31}) {
+    const int column = p.x0 + x * l.block_x + l.block_x / 2;
+    const int want = p.y1 - 1 - int(std::lround(s.position(t.values[x]) * (p.height() - 1)));
+    EXPECT_GT(count_in(png, {column, want - 2, column + 1, want + 3}, [](const Pixel& q) { return !is_white(q); }), 0) << x;
+    const int far = want > (p.y0 + p.y1) / 2 ? p.y0 + 5 : p.y1 - 5;
+    EXPECT_TRUE(is_white(png.at(column, far))) << x;
+  }
+  EXPECT_LT(p.y1 - 1 - int(std::lround(s.position(t.values[0]) * 199)), p.y0 + 10);  // the largest value at the top
 }
 
 TEST(SheetLayout, BytesAreDeterministic) {

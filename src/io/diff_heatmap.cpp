@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // diff --heatmap FILE: |new - golden| drawn as a sheet (io/sheet.h): one panel per channel titled
 // with the channel and its tolerance, the differences on a log colour bar (magma, so that a
-// heatmap is not taken for a table's sheet, which is viridis) reaching up to the tolerance, the
+// heatmap is not taken for a table's sheet, which is viridis) reaching up to the largest difference
+// within tolerance (3 decades), the
 // values beyond every tolerance in cyan (not in magma) with a legend entry, roughness upward.
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "brdfbake/errors.h"
@@ -16,16 +18,25 @@
 namespace brdfbake {
 namespace {
 
-constexpr double decades_below_tolerance = 3;  // the bar reaches down to tolerance / 1000
+constexpr double decades_below_tolerance = 3;  // the bar spans 3 decades below its top
 constexpr double decades_without_tolerance = 4;
 
-/// The log scale of one channel's differences: up to the tolerance (beyond it they are marked),
-/// or up to the largest difference when there is no tolerance.
-ValueScale difference_scale(const std::vector<double>& differences, double tolerance) {
-  const double largest = *std::max_element(differences.begin(), differences.end());
-  const double hi = tolerance > 0 ? tolerance : largest > 0 ? largest : 1;
-  const double decades = tolerance > 0 ? decades_below_tolerance : decades_without_tolerance;
-  return log_scale(differences, hi * std::pow(10.0, -decades), hi);
+/// The log scale of channel c's differences: up to the largest difference within tolerance (at
+/// least the absolute tolerance: a default tolerance adds storage rounding per value), those
+/// beyond it being marked; without a tolerance up to the largest difference.
+ValueScale difference_scale(const TableDiff& d, int c) {
+  const size_t n = d.channels.size();
+  double accepted = std::max(0.0, d.channels[c].abs_tolerance), largest = 0;
+  for (size_t i = size_t(c); i < d.difference.size(); i += n) {
+    largest = std::max(largest, d.difference[i]);
+    if (!d.beyond[i]) accepted = std::max(accepted, d.difference[i]);
+  }
+  const bool tolerance = d.channels[c].abs_tolerance >= 0;
+  const double hi = tolerance && accepted > 0 ? accepted : largest > 0 ? largest : 1;
+  const double decades = tolerance ? decades_below_tolerance : decades_without_tolerance;
+  std::vector<double> values;
+  for (size_t i = size_t(c); i < d.difference.size(); i += n) values.push_back(d.difference[i]);
+  return log_scale(values, hi * std::pow(10.0, -decades), hi);
 }
 
 size_t count_beyond(const TableDiff& d, int c) {
@@ -48,7 +59,7 @@ Sheet heatmap_sheet(const TableDiff& d) {
   size_t beyond = 0;
   for (int c = 0; c < s.table.channel_count(); ++c) {
     const ChannelDiff& ch = d.channels[c];
-    s.scales.push_back(difference_scale(channel_values(s.table, c), ch.abs_tolerance));
+    s.scales.push_back(difference_scale(d, c));
     beyond += count_beyond(d, c);
     s.channel_titles.push_back(ch.name + "   tolerance " + tolerance_text(ch));
     s.channel_notes.push_back("|new - golden|: max " + format_number(ch.max_abs, 3) + ", " +
@@ -63,7 +74,7 @@ Sheet heatmap_sheet(const TableDiff& d) {
 
 Texts heatmap_texts(const TableDiff& d) {
   Texts m{{"Title", "brdfbake diff heatmap of " + d.shape.name},
-          {"Description", "|new - golden| per channel on a log colour bar up to the tolerance; values beyond "
+          {"Description", "|new - golden| per channel on a log colour bar up to the largest difference within tolerance; values beyond "
                           "tolerance in cyan. A picture for people, not data."},
           {"Software", std::string("brdfbake ") + version},
           {"brdfbake:heatmap", "|new - golden| of the table " + d.shape.name + ", one panel per channel"},

@@ -24,6 +24,7 @@ constexpr int tick_size = 12, name_size = 14, slice_gap = 16, group_gap = 28, ba
 constexpr int cap_height = 10;  // the triangle marking a clipped end of a colour bar
 constexpr int max_columns = 8;  // slices of a 3-D table per row
 constexpr int line_width = 2;   // a 1-D table's line plot
+constexpr size_t max_pixels = size_t(1) << 26;  // 64 Mpixels: a 1 GB canvas
 
 /// Pixels per sample: a 2-D panel's long side about 320 pixels, a 3-D slice's 160; a 1-D table
 /// is a line plot 640 wide and 200 tall (its one "row" of samples that tall).
@@ -281,6 +282,11 @@ void draw_line(Canvas& canvas, const Sheet& s, const SheetLayout& l, const Sheet
     const int top = int(std::floor(std::min(y0, y1))), bottom = int(std::ceil(std::max(y0, y1)));
     canvas.fill({px, top - line_width / 2, px + 1, bottom + line_width / 2 + 1}, ink);
   }
+  for (int k = 0; k < t.width() && !s.marked.empty(); ++k) {  // marked samples: a square on the line
+    if (!s.marked[t.index(plot_index(t.axes[0], k), 0, 0, p.channel)]) continue;
+    const int x = p.plot.x0 + k * l.block_x + l.block_x / 2, y = int(std::lround(height_at(k)));
+    canvas.fill({x - 3, y - 3, x + 4, y + 4}, s.marked_colour);
+  }
 }
 
 void draw_panel(Canvas& canvas, const Sheet& s, const SheetLayout& l, const SheetPanel& p, const ChannelColours& colours) {
@@ -402,6 +408,12 @@ SheetLayout sheet_layout(const Sheet& s, const TextMeasure& measure) {
 std::string sheet_picture(const Sheet& s, const PreviewOptions& o, const Texts& texts, const std::string& prefix) {
   const DisplayConversion display = display_conversion(o);
   const SheetLayout l = sheet_layout(s, text_box);
+  // The canvas holds 16 bytes a pixel: refuse a picture no one could look at before allocating it.
+  if (size_t(l.width) * size_t(l.height) > max_pixels) {
+    throw UserError("table '" + s.table.name + "': its " + prefix + " would be " + std::to_string(l.width) + " x " +
+                    std::to_string(l.height) + " pixels, more than " + std::to_string(max_pixels >> 20) +
+                    " Mpixels: drop the sheet format for a table this large");
+  }
   RgbImage image = drawn(s, l);
   display.apply(image);
   Texts all = texts;

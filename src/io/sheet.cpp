@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "brdfbake/errors.h"
 #include "brdfbake/tables/job.h"
@@ -81,11 +82,16 @@ struct Builder {
     const Box b = measured(text, size);
     label(role, text, size, x - b.x1, y_middle - (b.y0 + b.y1) / 2);
   }
-  /// `text` cut (with "...") to fit `width` pixels.
-  std::string fitted(std::string text, int size, int width) const {
+  /// `text` cut (with "...") to fit `width` pixels: the longest prefix that fits, by bisection
+  /// (each measure is a call into the module).
+  std::string fitted(const std::string& text, int size, int width) const {
     if (text_width(text, size) <= width) return text;
-    while (!text.empty() && text_width(text + "...", size) > width) text.pop_back();
-    return text + "...";
+    size_t fits = 0, too_long = text.size();
+    while (too_long - fits > 1) {
+      const size_t mid = (fits + too_long) / 2;
+      (text_width(text.substr(0, mid) + "...", size) <= width ? fits : too_long) = mid;
+    }
+    return text.substr(0, fits) + "...";
   }
   void frame(const Box& b) {
     l.marks.push_back({b.x0 - 1, b.y0 - 1, b.x1 + 1, b.y0});
@@ -379,7 +385,14 @@ std::string orientation_text(const Table& t) {
 }
 
 SheetLayout sheet_layout(const Sheet& s, const TextMeasure& measure) {
-  Builder b{s, measure, {}};
+  // The same texts are measured many times (widths of groups, ticks): once each is enough.
+  std::map<std::pair<std::string, int>, Box> measured;
+  const TextMeasure once = [&](const std::string& text, int size) {
+    const auto key = std::make_pair(text, size);
+    const auto found = measured.find(key);
+    return found != measured.end() ? found->second : measured[key] = measure(text, size);
+  };
+  Builder b{s, once, {}};
   std::tie(b.l.block_x, b.l.block_y) = blocks(s.table);
   int y = margin;
   title(b, y);

@@ -316,6 +316,25 @@ TEST_F(Preview, SmallTableIsEnlargedByNearestNeighbour) {
   EXPECT_LT(png.at(511, 255)[0], png.at(0, 0)[0]);
 }
 
+TEST_F(Preview, FlippedRoughnessIsDrawnUpwardToo) {
+  // flip_y stores row 0 = the highest roughness: the picture is the same as the plain table's.
+  Table plain = make_table("plain", "energy", {mu_axis(8, Grid::texel_center), roughness_axis(4, Grid::texel_center, Mapping::squared)},
+                           {{"E", ""}});
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 8; ++x) plain.at(x, y, 0) = x + 8 * y;
+  }
+  Table flipped = plain;
+  flipped.axes[1].flipped = true;
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 8; ++x) flipped.at(x, y, 0) = plain.at(x, 3 - y, 0);
+  }
+  const Png a = preview(plain, {}, "plain"), b = preview(flipped, {}, "flipped");
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(b.at(0, 255)[0], 0);  // the lowest roughness (stored last) at the bottom
+  EXPECT_NE(b.text.at("brdfbake:image.bottom_to_top").find("file row 0 = r 0.875, drawn at the top"), std::string::npos)
+      << b.text.at("brdfbake:image.bottom_to_top");
+}
+
 TEST_F(Preview, OneDimensionalTableIsAStrip) {
   Job spec;
   spec.name = "eavg";

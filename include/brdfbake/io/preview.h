@@ -12,7 +12,7 @@ struct PreviewOptions {
   std::string config;   ///< OCIO config file; empty: $OCIO, else the project's configs/ocio/config.ocio
   std::string display;  ///< empty: the config's default display
   std::string view;     ///< empty: the display's default view
-  bool normalise = true;  ///< stretch each channel's min..max to 0..1; false: values are shown as they are
+  bool normalise = true;  ///< each channel on the scale io/value_scale.h chooses (linear, log, percentile); false: values as they are, 0..1
 };
 
 /// Throws OutputError unless the colour config `options` resolves to (--ocio, else $OCIO, else the

@@ -69,6 +69,10 @@ add_library(brdfbake_core
   src/io/ktx2.cpp
   src/io/c_header.cpp
   src/io/preview.cpp
+  src/io/display_png.cpp
+  src/io/value_scale.cpp
+  src/io/canvas.cpp
+  src/io/diff_heatmap.cpp
   src/io/data_png.cpp
   src/io/shader_code.cpp
   src/io/shader_apply.cpp

@@ -119,7 +119,7 @@ else()
 endif()
 
 # The speed/accuracy chart (`brdfbake chart`): a tool of its own, not part of the installed library.
-add_library(brdfbake_chart STATIC tools/chart/tradeoff.cpp)
+add_library(brdfbake_chart STATIC tools/chart/tradeoff.cpp tools/chart/machine.cpp)
 target_include_directories(brdfbake_chart PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(brdfbake_chart PUBLIC brdfbake_core)
 

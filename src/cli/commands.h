@@ -51,6 +51,7 @@ struct ChartCommand {
   bool quick = false;
   bool plot = true;
   double budget_ms = 3000;
+  int repeats = 0;  ///< bakes per point; 0: default_repeats(quick)
   int threads = 0;
   bool quiet = false;
 };

@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   chart->add_option("-j,--threads", chart_options.threads, "Worker threads (0, the default: all cores)");
   chart->add_option("--budget-ms", chart_options.budget_ms, "Skip ladder steps predicted to take longer")->capture_default_str();
   chart->add_flag("--quick", chart_options.quick, "Small tables and short ladders");
+  chart->add_option("--repeats", chart_options.repeats, "Bakes per point: the chart shows their median time and range (default 5, 3 with --quick)")
+      ->check(CLI::Range(1, 1000));
   chart->add_flag_callback("--no-plot", [&] { chart_options.plot = false; }, "Do not draw the PNG/SVG chart (write the CSV only)");
   chart->add_flag("-q,--quiet", chart_options.quiet, "No progress messages");
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {

@@ -9,6 +9,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <set>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -117,7 +120,7 @@ TEST(Cli, ChartWritesTheCsvTheChartsAndTheSummary) {
   const Result r = run("chart --quick -q -o " + dir.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string csv = read_file(dir / "tradeoff.csv");
-  EXPECT_EQ(csv.rfind("kind,method,parameter,time_ms,max_error,rms_error,max_estimate\n", 0), 0u);
+  EXPECT_NE(csv.find("\nkind,method,parameter,time_ms,max_error,rms_error,max_estimate,time_min_ms,time_max_ms\n"), std::string::npos);
   for (const char* needle : {"dfg,quadrature,", "energy,mc vndf-caps sobol,", "g1,mc ndf sobol,", "dfg,peers: ndf hammersley float,",
                              "dfg,auto 1e-6,"}) {
     EXPECT_NE(csv.find(needle), std::string::npos) << needle;
@@ -127,6 +130,103 @@ TEST(Cli, ChartWritesTheCsvTheChartsAndTheSummary) {
   }
   EXPECT_NE(r.out.find("time (ms) to reach max error"), std::string::npos);
   EXPECT_NE(r.out.find("more accurate"), std::string::npos);
+}
+
+/// A chart's tradeoff.csv: its "# key: value" header and its rows, split at the commas.
+struct ChartCsv {
+  std::map<std::string, std::string> setup;
+  std::vector<std::vector<std::string>> rows;  ///< rows[0]: the column names
+};
+
+ChartCsv read_chart_csv(const fs::path& path) {
+  ChartCsv c;
+  std::istringstream in(read_file(path));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# ", 0) == 0 && line.find(": ") != std::string::npos) {
+      c.setup[line.substr(2, line.find(": ") - 2)] = line.substr(line.find(": ") + 2);
+    } else if (!line.empty() && line[0] != '#') {
+      std::vector<std::string> fields;
+      std::istringstream f(line);
+      for (std::string field; std::getline(f, field, ',');) fields.push_back(field);
+      c.rows.push_back(fields);
+    }
+  }
+  return c;
+}
+
+/// /proc/cpuinfo's first "model name", read here as the chart should have read it.
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find_first_not_of(" \t", line.find(':') + 1));
+  }
+  return "unknown CPU";
+}
+
+TEST(Cli, ChartCsvStatesItsSetupAndIsInCostOrderWithMediansInTheirRange) {
+  const fs::path dir = fresh_dir("chart_setup");
+  const Result r = run("chart --quick -q --no-plot -j 1 --repeats 3 -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  ChartCsv c = read_chart_csv(dir / "tradeoff.csv");
+  EXPECT_EQ(c.setup["machine"], cpu_model());
+  EXPECT_EQ(c.setup["cpus"], std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " logical");
+  EXPECT_EQ(c.setup["threads"], "1");
+  EXPECT_EQ(c.setup["quick"], "yes");
+  EXPECT_EQ(c.setup["repeats"], "3");
+  EXPECT_EQ(c.setup["tables"], "dfg 32x32, energy 16x16, g1 16x16");
+  ASSERT_GT(c.rows.size(), 60u);
+  const std::vector<std::string> columns{"kind", "method", "parameter", "time_ms", "max_error", "rms_error", "max_estimate",
+                                         "time_min_ms", "time_max_ms"};
+  ASSERT_EQ(c.rows[0], columns);
+  std::set<std::pair<std::string, std::string>> finished;  // each method's points are together
+  for (size_t i = 1; i < c.rows.size(); ++i) {
+    const auto& row = c.rows[i];
+    ASSERT_EQ(row.size(), columns.size()) << i;
+    const double median = std::stod(row[3]), lo = std::stod(row[7]), hi = std::stod(row[8]);
+    EXPECT_LE(lo, median) << row[0] << " " << row[1] << " " << row[2];
+    EXPECT_LE(median, hi) << row[0] << " " << row[1] << " " << row[2];
+    const bool same_method = i > 1 && c.rows[i - 1][0] == row[0] && c.rows[i - 1][1] == row[1];
+    if (same_method) {
+      EXPECT_LE(std::stod(c.rows[i - 1][3]), median) << row[0] << " " << row[1] << ": not in cost order at " << row[2];
+    } else {
+      EXPECT_TRUE(finished.insert({row[0], row[1]}).second) << row[0] << " " << row[1] << " is split";
+    }
+  }
+  EXPECT_EQ(finished.size(), 27u);  // 10 dfg methods and auto, 10 energy, 6 g1
+  // The summary on stdout: its table in aligned columns (every line as long, numbers right-aligned).
+  const size_t table = r.out.find("kind ");
+  ASSERT_NE(table, std::string::npos) << r.out;
+  std::istringstream summary(r.out.substr(table, r.out.find("\n\n", table) - table));
+  std::set<size_t> lengths;
+  int lines = 0;
+  for (std::string line; std::getline(summary, line); ++lines) lengths.insert(line.size());
+  EXPECT_EQ(lines, 28);  // the column names and one line per method
+  EXPECT_EQ(lengths.size(), 1u) << r.out;
+  EXPECT_EQ(r.out.rfind("machine: " + cpu_model() + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) +
+                            " logical CPUs; threads: 1; --quick; time: the median of 3 bakes\n", 0), 0u) << r.out;
+}
+
+TEST(Cli, ChartErrorsAndHeatmapsAreTheSameBytesInEveryRunAndForAnyThreadCount) {
+  const fs::path one = fresh_dir("chart_j1"), two = fresh_dir("chart_j2");
+  ASSERT_EQ(run("chart --quick -q --no-plot --repeats 1 -j 1 -o " + one.string()).code, 0);
+  ASSERT_EQ(run("chart --quick -q --no-plot --repeats 1 -j 2 -o " + two.string()).code, 0);
+  // The rows' order follows the measured times; each point's error columns do not.
+  auto errors = [](const fs::path& dir) {
+    std::map<std::string, std::string> e;
+    const ChartCsv c = read_chart_csv(dir / "tradeoff.csv");
+    for (size_t i = 1; i < c.rows.size(); ++i) e[c.rows[i][0] + "," + c.rows[i][1] + "," + c.rows[i][2]] = c.rows[i][4] + "," + c.rows[i][5] + "," + c.rows[i][6];
+    return e;
+  };
+  const auto a = errors(one);
+  EXPECT_GT(a.size(), 60u);
+  EXPECT_TRUE(a == errors(two));
+  int maps = 0;
+  for (const auto& f : fs::directory_iterator(one)) {
+    if (f.path().extension() != ".csv" || f.path().filename() == "tradeoff.csv") continue;
+    ++maps;
+    EXPECT_TRUE(read_file(f.path()) == read_file(two / f.path().filename())) << f.path().filename() << " differs";
+  }
+  EXPECT_EQ(maps, 26);  // per kind, every method but auto
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {

@@ -79,7 +79,8 @@ std::string extent(const Axis& a) {
   return format_number(a.coordinate(0) - half, 6) + " " + format_number(a.coordinate(a.size - 1) + half, 6);
 }
 
-/// A table of w-wide columns: text left-aligned for the first `left` columns, right-aligned after.
+/// `rows` as a table of aligned columns, two spaces apart: the first `left` columns left-aligned
+/// (names), the others right-aligned (numbers); no trailing spaces.
 std::string aligned(const std::vector<std::vector<std::string>>& rows, size_t left) {
   std::vector<size_t> width;
   for (const auto& r : rows) {
@@ -136,12 +137,60 @@ void sort_by_cost(std::vector<ChartPoint>& points) {
   }
 }
 
+namespace {
+
+/// Method `m` at ladder step `step`: samples per texel, or the index of a quadrature level.
+Job step_spec(const ChartMethod& m, int step) {
+  Job s = m.spec;
+  if (m.spec.method == Method::mc) {
+    s.mc.samples = std::max(step, s.mc.replicas);
+  } else {
+    s.quadrature_level = all_levels[step];
+  }
+  return s;
+}
+
+std::string step_name(const ChartMethod& m, int step) {
+  return m.spec.method == Method::mc ? std::to_string(step) : name(all_levels[step]);
+}
+
+/// |t - ref| of method `m` at `step`, for its heatmap.
+ErrorMap error_map(const ChartMethod& m, int step, const Table& t, const Table& ref) {
+  ErrorMap map{std::string(m.spec.kind->name), m.label, m.spec.method == Method::mc ? std::to_string(step) + " samples" : "level " + step_name(m, step),
+               make_table("error", t.kind, t.axes, t.channels)};
+  ChartPoint unused;
+  compare(t, ref, unused, &map.errors);
+  return map;
+}
+
+/// Method `m`'s ladder, timed, into `result` (ladder order), with its heatmap at `map_step`: a
+/// step the budget skipped is baked once, untimed, for the map alone.
+void climb(const ChartMethod& m, const Table& ref, int map_step, const ChartOptions& options, ChartResult& result) {
+  const bool mc = m.spec.method == Method::mc;
+  double last_time = 0;
+  int last_step = 0;
+  bool mapped = !m.heatmap;
+  for (int step : m.ladder) {
+    if (mc && last_step > 0 && last_time * step / last_step > options.budget_ms) break;
+    const auto [t, time] = timed_bake(step_spec(m, step), options.repeats);
+    ChartPoint p{std::string(m.spec.kind->name), m.label, step_name(m, step), time};
+    compare(t, ref, p, nullptr);
+    if (!mapped && step == map_step) result.maps.push_back(error_map(m, step, t, ref)), mapped = true;
+    result.points.push_back(p);
+    if (options.log) {
+      options.log(p.kind + " / " + p.method + " / " + p.parameter + ": " + format_number(time.median_ms, 4) + " ms (median of " +
+                  std::to_string(options.repeats) + "), max error " + format_number(p.max_error, 3));
+    }
+    last_time = std::max(time.median_ms, 1e-3), last_step = step;
+  }
+  if (!mapped) result.maps.push_back(error_map(m, map_step, bake(step_spec(m, map_step)), ref));
+}
+
+}  // namespace
+
 ChartResult run_chart(const ChartOptions& options) {
   ChartResult result;
   const int peer_samples = options.quick ? 256 : 1024;
-  auto log = [&](const std::string& m) {
-    if (options.log) options.log(m);
-  };
   Table dfg_reference;
   for (const KindInfo* charted : {&kind_named("dfg"), &kind_named("energy"), &kind_named("g1")}) {
     const KindInfo& kind = *charted;
@@ -150,31 +199,7 @@ ChartResult run_chart(const ChartOptions& options) {
     ref_spec.quadrature_level = Level::finest;
     const Table ref = bake(ref_spec);
     if (kind.name == "dfg") dfg_reference = ref;
-    for (const ChartMethod& m : chart_methods(kind, options.quick)) {
-      double last_time = 0;
-      int last_step = 0;
-      for (int step : m.ladder) {
-        const bool mc = m.spec.method == Method::mc;
-        if (mc && last_step > 0 && last_time * step / last_step > options.budget_ms) break;
-        Job s = m.spec;
-        if (mc) {
-          s.mc.samples = std::max(step, s.mc.replicas);
-        } else {
-          s.quadrature_level = all_levels[step];
-        }
-        const auto [t, time] = timed_bake(s, options.repeats);
-        ChartPoint p{std::string(kind.name), m.label, mc ? std::to_string(step) : name(all_levels[step]), time};
-        const bool map_here = m.heatmap && (mc ? step == peer_samples : step == 0);
-        ErrorMap map{std::string(kind.name), m.label, mc ? std::to_string(step) + " samples" : "level " + p.parameter,
-                     make_table("error", std::string(kind.name), t.axes, t.channels)};
-        compare(t, ref, p, map_here ? &map.errors : nullptr);
-        if (map_here) result.maps.push_back(std::move(map));
-        result.points.push_back(p);
-        log(p.kind + " / " + p.method + " / " + p.parameter + ": " + format_number(time.median_ms, 4) + " ms (median of " +
-            std::to_string(options.repeats) + "), max error " + format_number(p.max_error, 3));
-        last_time = std::max(time.median_ms, 1e-3), last_step = step;
-      }
-    }
+    for (const ChartMethod& m : chart_methods(kind, options.quick)) climb(m, ref, m.spec.method == Method::mc ? peer_samples : 0, options, result);
   }
   // The peers' method against auto at tolerance 1e-6, on the same DFG table in the same run.
   Job a = model_spec(kind_named("dfg"), options.quick);

@@ -47,7 +47,7 @@ struct ChartMethod {
   std::string label;     ///< e.g. "quadrature", "mc vndf-caps sobol", "peers: ndf hammersley float"
   Job spec;        ///< kind, size and model are set per kind
   std::vector<int> ladder;  ///< Monte Carlo samples per texel, or quadrature levels
-  bool heatmap = false;  ///< write the |error| map at the peer-typical 1024 samples (or level q1)
+  bool heatmap = false;  ///< write the |error| map at the peer-typical 1024 samples (256 with --quick) or the draft level
 };
 
 /// One measured point.

@@ -36,26 +36,6 @@ void check_engine_axes(const Job& spec, const Table& t) {
                       " yet: its file must build the axes with job_mu_axis(job) and job_roughness_axis(job, size)");
 }
 
-/// Swaps the x and y axes (mu and roughness): Blender Cycles indexes its tables [mu][sqrt(alpha)],
-/// x = sqrt(alpha) fastest.
-Table transposed(const Table& t) {
-  std::vector<Axis> axes = t.axes;
-  std::swap(axes[0], axes[1]);
-  Table out = t;
-  out.axes = axes;
-  for (int z = 0; z < t.depth(); ++z) {
-    for (int y = 0; y < t.height(); ++y) {
-      for (int x = 0; x < t.width(); ++x) {
-        for (int c = 0; c < t.channel_count(); ++c) {
-          out.values[out.index(y, x, z, c)] = t.values[t.index(x, y, z, c)];
-          out.error[out.index(y, x, z, c)] = t.error[t.index(x, y, z, c)];
-        }
-      }
-    }
-  }
-  return out;
-}
-
 /// flip_y: the rows in reverse order, row 0 the highest y (engines that sample 1 - roughness, or
 /// upload with a bottom-left origin); the y axis says so (Axis::flipped).
 Table flipped_rows(const Table& t) {
@@ -129,7 +109,7 @@ Table bake_single(const Job& spec, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   Table t = spec.method == Method::automatic ? bake_automatic(spec, progress) : bake_kind(spec, progress);
   check_engine_axes(spec, t);
-  if (spec.transposed) t = transposed(t);
+  if (spec.transposed) t = transposed(t);  // Cycles indexes its tables [mu][sqrt(alpha)], x = sqrt(alpha) fastest
   if (spec.flip_y) t = flipped_rows(t);
   t.integration_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -90,7 +90,8 @@ typedef struct brdfbake_image_module {
   int (*draw_text)(brdfbake_canvas* canvas, int x, int y, const char* text, int pixel_size,
                    const float rgba[4], int vertical, char* error, size_t error_size);
   /* Colour map `name` ("viridis", "magma", "inferno", "plasma", "turbo") at `count` values in
-   * [0, 1] into `count` RGB triples, as OpenImageIO gives them (sRGB-encoded display values). */
+   * [0, 1] into `count` RGB triples, as OpenImageIO 2.4 gives them: linear values
+   * (viridis(0) = 0.058, 0.0004, 0.089), which io/canvas.h treats as scene-linear. */
   int (*colour_map)(const char* name, const float* values, size_t count, float* rgb, char* error,
                     size_t error_size);
 } brdfbake_image_module;

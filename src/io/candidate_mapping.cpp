@@ -81,11 +81,7 @@ Table map_candidate(Table t, const CandidateMapping& m, const std::vector<std::s
   if ((m.transpose || m.flip_y) && t.dimensions() < 2) {
     throw ReadError(path + ": --transpose and --flip-y need a 2-D table; the file holds a 1-D one");
   }
-  if (m.transpose) {
-    std::vector<Axis> axes = t.axes;
-    std::swap(axes[0], axes[1]);
-    t = rearranged(t, axes, all_channels(t), [](int x, int y) { return std::pair{y, x}; });
-  }
+  if (m.transpose) t = transposed(t);
   if (m.flip_y) {
     std::vector<Axis> axes = t.axes;
     axes[1].flipped = !axes[1].flipped;  // the rows now run the other way

@@ -55,6 +55,11 @@ Sheet heatmap_sheet(const TableDiff& d) {
   s.table.values = d.difference;
   s.colour_map = "magma";
   s.marked = d.beyond;
+  if (drawn_transposed(d.shape)) {  // roughness upward, as on the sheet
+    const std::vector<size_t> order = transposed_order(s.table);
+    for (size_t i = 0; i < order.size(); ++i) s.marked[i] = d.beyond[order[i]];
+    s.table = transposed(s.table);
+  }
   s.marked_colour = {0, 1, 1};
   size_t beyond = 0;
   for (int c = 0; c < s.table.channel_count(); ++c) {
@@ -66,9 +71,10 @@ Sheet heatmap_sheet(const TableDiff& d) {
                               std::to_string(count_beyond(d, c)) + " beyond tolerance; log colour bar");
     s.table.channels[c].meaning = "|new - golden| of " + ch.name;
   }
+  s.orientation = orientation_text(d.shape);
   s.marked_legend = "beyond tolerance (" + std::to_string(beyond) + " values)";
   s.title_lines = {"Difference of " + d.shape.name + ": |new - golden| per channel",
-                   "golden " + d.golden + ";  new " + d.candidate, "As in a plot: " + orientation_text(d.shape)};
+                   "golden " + d.golden + ";  new " + d.candidate, "As in a plot: " + s.orientation};
   return s;
 }
 

@@ -13,6 +13,26 @@
 
 namespace brdfbake {
 
+/// Whether pictures draw `t` transposed: it stores roughness along x and another axis along y
+/// (Cycles' tables), and every picture puts roughness upward.
+inline bool drawn_transposed(const Table& t) {
+  return t.dimensions() >= 2 && t.axes[0].name == "roughness" && t.axes[1].name != "roughness";
+}
+
+/// The table as pictures draw it: transposed when drawn_transposed(t), else itself.
+inline Table upright(const Table& t) { return drawn_transposed(t) ? transposed(t) : t; }
+
+/// What the file `t` calls the samples along the axis a picture draws across (`across` = true:
+/// left to right) or upward: "column" or "row", swapped when the picture is transposed.
+inline std::string file_samples(const Table& t, bool across) { return across != drawn_transposed(t) ? "column" : "row"; }
+
+/// The note a transposed picture carries ("" for any other).
+inline std::string transposed_note(const Table& t) {
+  return drawn_transposed(t) ? "drawn transposed: the file stores roughness along x (its columns) and " + t.axes[1].name +
+                                   " along y (its rows)"
+                             : "";
+}
+
 /// Whether stored sample 0 holds the largest parameter (a flipped axis).
 inline bool decreasing(const Axis& a) { return a.size > 1 && a.parameter_at(a.size - 1) < a.parameter_at(0); }
 

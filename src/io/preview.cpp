@@ -15,7 +15,8 @@
 // Layout (io/plot_order.h), as in a plot and as on the sheet: sample i of x in column i (left to
 // right, increasing physical order); the y axis (roughness) increasing upward, its lowest value
 // in the bottom row; the z slices of a 3-D table side by side, slice 0 (lowest z) at the left,
-// separated by a white gap. Enlarged by nearest neighbour into s x s pixel blocks, s the smallest
+// separated by a white gap. A table storing roughness along x (Cycles') is drawn transposed, so
+// that roughness still runs upward (brdfbake:image.transposed says so). Enlarged by nearest neighbour into s x s pixel blocks, s the smallest
 // integer giving a short side of at least 256 pixels; a 1-D table becomes a strip 256 pixels tall
 // and at least 1024 wide. The PNG text chunks (brdfbake:image.*) say all this for the file at hand.
 #include "brdfbake/io/preview.h"
@@ -95,18 +96,19 @@ std::string axis_text(const std::string& key, const Axis& a) {
   return key + " axis " + a.name + " (" + a.mapping_text() + ") at " + a.sampling_text();
 }
 
-Texts layout_texts(const Table& t, Scale s) {
+Texts layout_texts(const Table& file, const Table& t, Scale s) {
   const std::string per_slice = t.dimensions() == 3 ? " of its slice" : "";
   const Axis& x = t.axes[0];
   Texts m{{"brdfbake:image.left_to_right", axis_text("x", x) + ": the i-th lowest " + x.name + " in " +
                                                block_text("columns", "i", s.x) + per_slice + "; " +
-                                               file_order_text(x, "column", "left", "right")}};
+                                               file_order_text(x, file_samples(file, true), "left", "right")}};
   m.push_back({"brdfbake:image.bottom_to_top",
                t.dimensions() == 1 ? "nothing: a 1-D table, every row the same"
                                    : axis_text("y", t.axes[1]) + ": increasing upward, as in a plot: the i-th lowest " +
                                          t.axes[1].name + " in " + block_text("rows", "i", s.y) +
                                          " counted from the bottom; " +
-                                         file_order_text(t.axes[1], "row", "bottom", "top")});
+                                         file_order_text(t.axes[1], file_samples(file, false), "bottom", "top")});
+  if (drawn_transposed(file)) m.push_back({"brdfbake:image.transposed", transposed_note(file)});
   if (t.dimensions() == 3) {
     const Axis& z = t.axes[2];
     m.push_back({"brdfbake:image.slices",
@@ -134,7 +136,7 @@ Texts channel_texts(const Table& t, const std::vector<ValueScale>& scales) {
   return m;
 }
 
-Texts metadata(const Table& t, const std::vector<ValueScale>& scales, Scale s, const std::string& colour) {
+Texts metadata(const Table& file, const Table& t, const std::vector<ValueScale>& scales, Scale s, const std::string& colour) {
   Texts m{{"Title", "brdfbake preview of " + t.name},
           {"Description", "A picture of the table " + t.name + " for people, not data: each channel on its own scale "
                           "(linear, log or percentile), colour-managed for a display and rounded to 8 bits. Read the values "
@@ -143,7 +145,7 @@ Texts metadata(const Table& t, const std::vector<ValueScale>& scales, Scale s, c
           {"brdfbake:preview", "a preview, not data"},
           {"brdfbake:table", t.name},
           {"brdfbake:kind", t.kind}};
-  const Texts layout = layout_texts(t, s), channels = channel_texts(t, scales);
+  const Texts layout = layout_texts(file, t, s), channels = channel_texts(t, scales);
   m.insert(m.end(), layout.begin(), layout.end());
   m.insert(m.end(), channels.begin(), channels.end());
   m.push_back({"brdfbake:colour", colour});
@@ -164,11 +166,12 @@ void check_preview_options(const PreviewOptions& options) { display_conversion(o
 std::string preview_png(const Table& t, const PreviewOptions& options) {
   check_shape(t);
   const DisplayConversion display = display_conversion(options);
-  const std::vector<ValueScale> scales = channel_scales(t, options.normalise);
-  const Scale scale = enlargement(t);
-  RgbImage image = linear_picture(t, scales, scale);
+  const Table drawn = upright(t);  // roughness upward (plot_order.h)
+  const std::vector<ValueScale> scales = channel_scales(drawn, options.normalise);
+  const Scale scale = enlargement(drawn);
+  RgbImage image = linear_picture(drawn, scales, scale);
   display.apply(image);
-  return display_png(image, metadata(t, scales, scale, display.colour), display.srgb);
+  return display_png(image, metadata(t, drawn, scales, scale, display.colour), display.srgb);
 }
 
 void write_preview(const Table& t, const std::string& path, const PreviewOptions& options) {

@@ -346,7 +346,7 @@ Texts layout_texts(const Sheet& s, const SheetLayout& l, const std::string& pref
   const Table& t = s.table;
   const std::string key = "brdfbake:" + prefix + ".";
   Texts m{{key + "size", std::to_string(l.width) + " " + std::to_string(l.height)},
-          {key + "orientation", orientation_text(t)},
+          {key + "orientation", s.orientation},
           {key + "colour_map", s.colour_map + " (OpenImageIO's, linear values shown through the display)"},
           {key + "boxes", "pixels x0 y0 x1 y1, y down, x1 and y1 exclusive; a panel's samples are blocks of " +
                               std::to_string(l.block_x) + " x " + std::to_string(l.block_y) + " pixels"}};
@@ -373,14 +373,17 @@ Texts layout_texts(const Sheet& s, const SheetLayout& l, const std::string& pref
 
 }  // namespace
 
-std::string orientation_text(const Table& t) {
-  const Axis& x = t.axes[0];
-  std::string s = x.name + " increasing to the right (" + file_order_text(x, "column", "left", "right") + ")";
+std::string orientation_text(const Table& file) {
+  const Table& t = file;
+  const bool swap = drawn_transposed(t);
+  const Axis& x = t.axes[swap ? 1 : 0];
+  std::string s = x.name + " increasing to the right (" + file_order_text(x, file_samples(t, true), "left", "right") + ")";
   if (t.dimensions() > 1) {
-    const Axis& y = t.axes[1];
-    s += "; " + y.name + " increasing upward, as in a plot (" + file_order_text(y, "row", "bottom", "top") + ")";
+    const Axis& y = t.axes[swap ? 0 : 1];
+    s += "; " + y.name + " increasing upward, as in a plot (" + file_order_text(y, file_samples(t, false), "bottom", "top") + ")";
   }
   if (t.dimensions() > 2) s += "; one panel per " + t.axes[2].name + " slice, increasing to the right";
+  if (swap) s += "; " + transposed_note(t);
   return s;
 }
 
@@ -454,10 +457,10 @@ std::string axis_line(const char* which, const Axis& a) {
 }  // namespace
 
 Sheet table_sheet(const Table& t) {
-  Sheet s{t, {}, "viridis", {}, {}, {}, {}, {}, {}};
+  Sheet s{upright(t), {}, "viridis", {}, {}, {}, {}, {}, {}, orientation_text(t)};
   s.title_lines.push_back(t.name + "  (" + t.kind + "): " + model_text(t) + t.shape_text() + ", " + name(t.storage) +
                           ", error estimate " + format_number(t.max_error(), 2));
-  s.title_lines.push_back("As in a plot: " + orientation_text(t));
+  s.title_lines.push_back("As in a plot: " + s.orientation);
   const char* which[3] = {"x", "y", "z"};
   for (int a = 0; a < t.dimensions(); ++a) s.title_lines.push_back(axis_line(which[a], t.axes[a]));
   for (int c = 0; c < t.channel_count(); ++c) {

@@ -29,6 +29,7 @@ struct Sheet {
   std::vector<bool> marked;              ///< per value: drawn in marked_colour (empty: none)
   Rgb marked_colour{0, 1, 1};
   std::string marked_legend;             ///< the legend entry for marked values
+  std::string orientation;               ///< orientation_text() of the table as its file stores it
 };
 
 /// The sheet of a table: its channels on the scales choose_scale picks, viridis, the table's
@@ -76,7 +77,7 @@ SheetLayout sheet_layout(const Sheet& s, const TextMeasure& measure);
 
 /// "NoV increasing to the right (file column 0 = NoV 0.0039, drawn at the left); roughness
 /// increasing upward, as in a plot (file row 0 = r 0.0039, drawn at the bottom)".
-std::string orientation_text(const Table& t);
+std::string orientation_text(const Table& file);
 
 /// The PNG bytes of a sheet drawn as `layout` places it, through the display of `o`, with
 /// `texts` first among its text chunks and then brdfbake:<prefix>.* saying what is where.

@@ -74,6 +74,32 @@ std::string Table::attribute(const std::string& key) const {
   return "";
 }
 
+std::vector<size_t> transposed_order(const Table& t) {
+  const int w = t.width(), h = t.height(), n = t.channel_count();
+  std::vector<size_t> order;
+  order.reserve(t.values.size());
+  for (int z = 0; z < t.depth(); ++z) {
+    for (int x = 0; x < w; ++x) {      // a row of the transposed table: one column of t
+      for (int y = 0; y < h; ++y) {
+        for (int c = 0; c < n; ++c) order.push_back(t.index(x, y, z, c));
+      }
+    }
+  }
+  return order;
+}
+
+Table transposed(const Table& t) {
+  if (t.dimensions() < 2) return t;
+  Table out = t;
+  std::swap(out.axes[0], out.axes[1]);
+  const std::vector<size_t> order = transposed_order(t);
+  for (size_t i = 0; i < order.size(); ++i) {
+    out.values[i] = t.values[order[i]];
+    if (t.error.size() == t.values.size()) out.error[i] = t.error[order[i]];
+  }
+  return out;
+}
+
 Table make_table(std::string name, std::string kind, std::vector<Axis> axes,
                  std::vector<Channel> channels) {
   Table t;

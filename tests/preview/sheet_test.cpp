@@ -195,6 +195,34 @@ TEST(SheetLayout, RoughnessRunsUpwardAndFlippedAxesInIncreasingOrder) {
   }
 }
 
+// Cycles stores roughness along x: every picture still draws roughness upward, so the sheet and
+// the preview of the transposed table show the same pixels as those of the table itself.
+TEST(SheetLayout, TableStoringRoughnessAlongXIsDrawnTransposed) {
+  const Table t = baked("dfg", {16, 12});  // not square: a swapped index shows
+  const Table c = transposed(t);
+  ASSERT_EQ(c.axes[0].name, "roughness");
+  const SheetLayout lt = layout_of(t), lc = layout_of(c);
+  const Png pt = written_sheet(t), pc = written_sheet(c);
+  for (int ky = 0; ky < 12; ++ky) {
+    for (int kx = 0; kx < 16; ++kx) {
+      ASSERT_EQ(panel_pixel(pc, lc, lc.panels[1], kx, ky), panel_pixel(pt, lt, lt.panels[1], kx, ky)) << kx << ", " << ky;
+    }
+  }
+  const std::string orientation = pc.text.at("brdfbake:sheet.orientation");
+  EXPECT_NE(orientation.find("file column 0 = r " + format_number(named_value(c.axes[0], 0), 4) + ", drawn at the bottom"),
+            std::string::npos) << orientation;
+  EXPECT_NE(orientation.find("drawn transposed"), std::string::npos) << orientation;
+  const fs::path dir = temp_dir();
+  write_preview(t, (dir / "t.preview.png").string(), {});
+  write_preview(c, (dir / "c.preview.png").string(), {});
+  const std::optional<Png> vt = test::read_png(dir / "t.preview.png"), vc = test::read_png(dir / "c.preview.png");
+  fs::remove_all(dir);
+  ASSERT_TRUE(vt && vc);
+  EXPECT_EQ(vc->width, vt->width);
+  EXPECT_EQ(vc->rgb, vt->rgb);
+  EXPECT_NE(vc->text.at("brdfbake:image.transposed").find("roughness along x"), std::string::npos);
+}
+
 TEST(SheetLayout, LambdaGetsALogScaleWithItsClippedEndMarked) {
   const Table t = baked("g1", {32, 32});
   const SheetLayout l = layout_of(t);
@@ -205,7 +233,7 @@ TEST(SheetLayout, LambdaGetsALogScaleWithItsClippedEndMarked) {
   const auto [shown_lo, shown_hi] = two_numbers(png.text.at("brdfbake:sheet.channel.Lambda.range"));
   EXPECT_DOUBLE_EQ(shown_hi, *std::max_element(v.begin(), v.end()));
   EXPECT_GT(shown_lo, 0);
-  EXPECT_TRUE(std::any_of(v.begin(), v.end(), [&](double x) { return x < shown_lo; }));
+  EXPECT_TRUE(std::any_of(v.begin(), v.end(), [lo = shown_lo](double x) { return x < lo; }));
   ASSERT_GT(l.bars[0].clip_low.height(), 0);  // values below the bar: a triangle in its bottom colour
   EXPECT_GT(count_in(png, l.bars[0].clip_low, [](const Pixel& p) { return !is_white(p); }), 10);
   EXPECT_EQ(l.bars[0].clip_high.height(), 0);

@@ -89,6 +89,13 @@ struct Table {
 /// UserError naming the table, the channel, the texel and the precision.
 std::string unorm_clamp_note(const Table& t);
 
+/// For a 2-D or 3-D table: the value index in `t` of each value of `t` transposed (x and y
+/// swapped in every slice), in the transposed table's order.
+std::vector<size_t> transposed_order(const Table& t);
+
+/// `t` with x and y swapped in every slice: axes, values and estimates (a 1-D table: itself).
+Table transposed(const Table& t);
+
 /// A table of the given shape filled with zeros.
 Table make_table(std::string name, std::string kind, std::vector<Axis> axes,
                  std::vector<Channel> channels);

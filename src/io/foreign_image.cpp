@@ -104,8 +104,17 @@ std::vector<std::pair<std::string, std::string>> expand_description(const std::v
   return out;
 }
 
+/// The module, or (not installed) a ReadError naming the file: the reader's one kind of error.
+const brdfbake_image_module& module_reading(const std::string& path) {
+  try {
+    return image_module("reading " + path);
+  } catch (const UserError& e) {
+    throw ReadError(e.what());
+  }
+}
+
 ForeignImage decode_foreign_image(const std::string& bytes, const std::string& path) {
-  const brdfbake_image_module& m = image_module("reading " + path);
+  const brdfbake_image_module& m = module_reading(path);
   Receiver r;
   const brdfbake_image_sink sink{&r, Receiver::pixels, Receiver::channel_name, Receiver::attribute};
   char error[512] = "";

@@ -98,11 +98,7 @@ Texts heatmap_texts(const TableDiff& d) {
 }  // namespace
 
 void write_diff_heatmap(const TableDiff& d, const std::string& path) {
-  try {
-    write_text_file(path, sheet_picture(heatmap_sheet(d), PreviewOptions{}, heatmap_texts(d), "heatmap"));
-  } catch (const PictureProblem& e) {
-    throw OutputError("cannot write " + path + ": " + e.what());
-  }
+  write_picture(path, [&] { return sheet_picture(heatmap_sheet(d), PreviewOptions{}, heatmap_texts(d), "heatmap"); });
 }
 
 }  // namespace brdfbake

@@ -207,4 +207,12 @@ std::string display_png(const RgbImage& image, const Texts& texts, bool srgb) {
   return bytes;
 }
 
+void write_picture(const std::string& path, const std::function<std::string()>& draw) {
+  try {
+    write_text_file(path, draw());  // bytes as they are (binary mode), through an AtomicFile
+  } catch (const PictureProblem& e) {
+    throw OutputError("cannot write " + path + ": " + e.what());
+  }
+}
+
 }  // namespace brdfbake

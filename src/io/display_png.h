@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include <functional>
+
 #include "brdfbake/io/preview.h"
 
 namespace brdfbake {
@@ -49,5 +51,9 @@ uint8_t quantised(float v);
 
 /// The 8-bit RGB PNG of display values `image`; throws PictureProblem if libpng fails.
 std::string display_png(const RgbImage& image, const Texts& texts, bool srgb);
+
+/// Writes the picture `draw()` makes to `path` atomically; a PictureProblem becomes the
+/// OutputError "cannot write PATH: ...".
+void write_picture(const std::string& path, const std::function<std::string()>& draw);
 
 }  // namespace brdfbake

@@ -175,12 +175,7 @@ std::string preview_png(const Table& t, const PreviewOptions& options) {
 }
 
 void write_preview(const Table& t, const std::string& path, const PreviewOptions& options) {
-  try {
-    // write_text_file writes bytes as they are (binary mode), through an AtomicFile.
-    write_text_file(path, preview_png(t, options));
-  } catch (const Problem& e) {
-    throw OutputError("cannot write " + path + ": " + e.what());
-  }
+  write_picture(path, [&] { return preview_png(t, options); });
 }
 
 }  // namespace brdfbake

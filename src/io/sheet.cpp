@@ -486,11 +486,7 @@ std::string sheet_png(const Table& t, const PreviewOptions& o) {
 }
 
 void write_sheet(const Table& t, const std::string& path, const PreviewOptions& o) {
-  try {
-    write_text_file(path, sheet_png(t, o));
-  } catch (const PictureProblem& e) {
-    throw OutputError("cannot write " + path + ": " + e.what());
-  }
+  write_picture(path, [&] { return sheet_png(t, o); });
 }
 
 }  // namespace brdfbake

@@ -90,6 +90,8 @@ add_library(brdfbake_core
   src/io/foreign_image.cpp
   src/io/sheet.cpp
   src/platform/image_module.cpp
+  src/platform/colour_module.cpp
+  src/platform/module_loader.cpp
   src/pipeline/bake_recipe.cpp
 )
 add_library(brdfbake::brdfbake ALIAS brdfbake_core)
@@ -102,24 +104,40 @@ target_include_directories(brdfbake_core PUBLIC
 target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb
-  PRIVATE PkgConfig::OPENEXR PkgConfig::OCIO PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::OPENEXR PkgConfig::PNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# toml++ in its header-only mode (its default; not the tomlplusplus::tomlplusplus target, which
+# links libtomlplusplus.so): one shared library fewer for every process to load.
+target_include_directories(brdfbake_core PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h @ONLY)
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
 
-# The OpenImageIO module: a shared library the tool dlopen()s (platform/image_module.h), built into
-# the build tree beside the tool and installed as LIBDIR/brdfbake/libbrdfbake_oiio.so.
+# The modules: OpenColorIO and OpenImageIO, each behind a small C table of functions, so that a
+# process that needs neither (an EXR bake) never loads them.
 set(BRDFBAKE_MODULE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/brdfbake)
 file(RELATIVE_PATH BRDFBAKE_MODULE_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${BRDFBAKE_MODULE_LIBDIR})
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_MODULE_FROM_BIN="${BRDFBAKE_MODULE_FROM_BIN}"
-  BRDFBAKE_BUILD_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_oiio.so")
-if(OIIO_FOUND)
-  add_library(brdfbake_oiio MODULE src/image_module/module.cpp src/image_module/oiio_io.cpp src/image_module/oiio_draw.cpp)
-  target_include_directories(brdfbake_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(brdfbake_oiio PRIVATE PkgConfig::OIIO)
-  set_target_properties(brdfbake_oiio PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  BRDFBAKE_BUILD_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_oiio.so"
+  BRDFBAKE_BUILD_COLOUR_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_ocio.so"
+  BRDFBAKE_INSTALLED_MODULE_DIR="${CMAKE_INSTALL_PREFIX}/${BRDFBAKE_MODULE_LIBDIR}")
+# A module: a shared library the tool dlopen()s (platform/module_loader.h), built into the build
+# tree beside the tool and installed as LIBDIR/brdfbake/lib<name>.so.
+function(brdfbake_module name)
+  add_library(${name} MODULE ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  set_target_properties(${name} PROPERTIES PREFIX lib LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  install(TARGETS brdfbake_oiio LIBRARY DESTINATION ${BRDFBAKE_MODULE_LIBDIR})
+  install(TARGETS ${name} LIBRARY DESTINATION ${BRDFBAKE_MODULE_LIBDIR})
+endfunction()
+# The OpenColorIO module (platform/colour_module.h: previews, sheets, heatmaps), always built;
+# anything linking the library gets it built first.
+brdfbake_module(brdfbake_ocio src/colour_module/ocio_display.cpp)
+target_link_libraries(brdfbake_ocio PRIVATE PkgConfig::OCIO)
+add_dependencies(brdfbake_core brdfbake_ocio)
+# The OpenImageIO module (platform/image_module.h), optional.
+if(OIIO_FOUND)
+  brdfbake_module(brdfbake_oiio src/image_module/module.cpp src/image_module/oiio_io.cpp src/image_module/oiio_draw.cpp)
+  target_link_libraries(brdfbake_oiio PRIVATE PkgConfig::OIIO)
 else()
   message(STATUS "OpenImageIO not found: no image module (sheets, TIFF/HDR and foreign images need it)")
 endif()

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Colour conversion and PNG encoding of pictures for people (io/display_png.h).
 //
-// Tag: an sRGB chunk (with its gAMA and cHRM fallbacks) when the display is sRGB (its name says so
-// and the view is not data); otherwise none, and brdfbake:colour says why.
+// Tag: an sRGB chunk (with its gAMA and cHRM fallbacks) when the colour module says the display is
+// sRGB; otherwise none, and brdfbake:colour says why (colour_module/ocio_display.cpp).
 #include "io/display_png.h"
 
 #include <png.h>
@@ -18,19 +18,16 @@
 #include <functional>
 
 #include "platform/atomic_file.h"
+#include "platform/colour_module.h"
 #include "platform/input_file.h"
 #include "platform/install_location.h"
-
-namespace OCIO = OCIO_NAMESPACE;
 
 namespace brdfbake {
 namespace {
 
 using Problem = PictureProblem;
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-
-// ---- OpenColorIO --------------------------------------------------------------------------------
+// ---- The colour config --------------------------------------------------------------------------
 
 /// The project's config: the source tree's, else the installed PREFIX/share/brdfbake/ocio beside
 /// PREFIX/bin/ (an installed binary whose source tree is gone).
@@ -45,66 +42,6 @@ std::string config_path(const PreviewOptions& o) {
   if (!o.config.empty()) return o.config;
   const char* env = std::getenv("OCIO");
   return env && *env ? env : project_config();
-}
-
-/// "a, b, c" from count names got by index.
-std::string joined(int count, const std::function<const char*(int)>& name_at) {
-  std::string s;
-  for (int i = 0; i < count; ++i) s += (i ? ", " : "") + std::string(name_at(i));
-  return s;
-}
-
-std::string choose_display(const OCIO::Config& config, const std::string& asked) {
-  if (asked.empty()) return config.getDefaultDisplay();
-  if (config.getDisplayAllByName(asked.c_str()) < 0) {
-    throw Problem("no display '" + asked + "' (displays: " +
-                  joined(config.getNumDisplaysAll(), [&](int i) { return config.getDisplayAll(i); }) + ")");
-  }
-  return asked;
-}
-
-std::string choose_view(const OCIO::Config& config, const std::string& display, const std::string& asked) {
-  if (asked.empty()) return config.getDefaultView(display.c_str());
-  // A display's views are its own and the shared ones it lists, active or not.
-  std::vector<std::string> views;
-  for (OCIO::ViewType type : {OCIO::VIEW_DISPLAY_DEFINED, OCIO::VIEW_SHARED}) {
-    for (int i = 0; i < config.getNumViews(type, display.c_str()); ++i) {
-      views.push_back(config.getView(type, display.c_str(), i));
-    }
-  }
-  if (std::find(views.begin(), views.end(), asked) == views.end()) {
-    throw Problem("no view '" + asked + "' for display '" + display + "' (views: " +
-                  joined(static_cast<int>(views.size()), [&](int i) { return views[i].c_str(); }) + ")");
-  }
-  return asked;
-}
-
-/// Why the PNG is not tagged sRGB, or "" if it is. OCIO 2.1 configs say nothing of a display's
-/// encoding but its name, and a data view writes the values unencoded whatever the display.
-std::string untagged_reason(const OCIO::Config& config, const std::string& display, const std::string& view) {
-  const OCIO::ConstColorSpaceRcPtr space =
-      config.getColorSpace(config.getDisplayViewColorSpaceName(display.c_str(), view.c_str()));
-  if (space && space->isData()) return "view '" + view + "' is data, not an sRGB encoding";
-  std::string lower = display;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  return lower.find("srgb") == std::string::npos ? "display '" + display + "' is not sRGB" : "";
-}
-
-DisplayConversion conversion_in(const OCIO::Config& config, const PreviewOptions& o, const std::string& file) {
-  if (!config.hasRole(OCIO::ROLE_SCENE_LINEAR)) throw Problem("no scene_linear role");
-  const std::string display = choose_display(config, o.display);
-  const std::string view = choose_view(config, display, o.view);
-  DisplayConversion d;
-  // Lossless: no fast approximations of pow, so the pixels follow the display's curve to 8 bits.
-  d.cpu = config.getProcessor(OCIO::ROLE_SCENE_LINEAR, display.c_str(), view.c_str(), OCIO::TRANSFORM_DIR_FORWARD)
-              ->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_LOSSLESS);
-  const std::string reason = untagged_reason(config, display, view);
-  d.srgb = reason.empty();
-  // The file name, not its path, so that the bytes do not depend on where the config lives.
-  d.colour = (*config.getName() ? "OpenColorIO config '" + std::string(config.getName()) + "'" : "unnamed OpenColorIO config") + " (" +
-             std::filesystem::path(file).filename().string() + "): scene_linear to display '" + display +
-             "', view '" + view + "'; " + (d.srgb ? "tagged sRGB" : "untagged: " + reason);
-  return d;
 }
 
 /// Where config_path(o) came from: the setting a user must fix.
@@ -166,22 +103,27 @@ bool write_png(png_structp png, png_infop info, const Picture& p, std::vector<pn
 
 }  // namespace
 
-void DisplayConversion::apply(RgbImage& image) const {
-  OCIO::PackedImageDesc pixels(image.rgb.data(), image.width, image.height, 3);
-  cpu->apply(pixels);
-}
+void DisplayConversion::apply(RgbImage& image) const { module->apply(cpu.get(), image.rgb.data(), image.width, image.height); }
 
 /// Errors are about the config, not the file being written: OutputError, not PictureProblem.
 DisplayConversion display_conversion(const PreviewOptions& o) {
   const std::string file = config_path(o), origin = " (" + config_origin(o) + "): ";
   require_regular_input(file, "the colour config (" + config_origin(o) + ")");  // OCIO's open would wait on a FIFO
-  try {
-    return conversion_in(*OCIO::Config::CreateFromFile(file.c_str()), o, file);
-  } catch (const OCIO::Exception& e) {
-    throw OutputError(file + ": cannot read the colour config" + origin + first_line(e.what()));
-  } catch (const Problem& e) {
-    throw OutputError(file + ": cannot use the colour config" + origin + "it has " + e.what());
+  const brdfbake_colour_module& m = colour_module("a picture (colour config " + file + ")");
+  brdfbake_colour_conversion* opened = nullptr;
+  brdfbake_colour_info info{};
+  int problem = 0;
+  char error[512] = "";
+  if (m.open(file.c_str(), o.display.c_str(), o.view.c_str(), &opened, &info, &problem, error, sizeof error) != 0) {
+    if (problem == BRDFBAKE_COLOUR_UNUSABLE) throw OutputError(file + ": cannot use the colour config" + origin + "it has " + error);
+    throw OutputError(file + ": cannot read the colour config" + origin + error);
   }
+  DisplayConversion d;
+  d.module = &m;
+  d.cpu = std::shared_ptr<brdfbake_colour_conversion>(opened, m.close);
+  d.srgb = info.srgb != 0;
+  d.colour = info.colour;
+  return d;
 }
 
 uint8_t quantised(float v) { return v > 0 ? static_cast<uint8_t>(std::lround(std::min(1.0, double(v)) * 255.0)) : 0; }

@@ -3,11 +3,11 @@
 // through an OpenColorIO display and view, then an 8-bit PNG with an sRGB chunk (when the display
 // is sRGB) and text chunks, written with fixed settings so that the same picture gives the same
 // bytes. The colour config is PreviewOptions::config, else $OCIO, else the project's
-// configs/ocio/config.ocio (sRGB display, Standard view: the sRGB curve).
+// configs/ocio/config.ocio (sRGB display, Standard view: the sRGB curve). OpenColorIO itself is in
+// a module (colour_module/abi.h), loaded by the first picture.
 #pragma once
 
-#include <OpenColorIO/OpenColorIO.h>
-
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "brdfbake/io/preview.h"
+#include "colour_module/abi.h"
 
 namespace brdfbake {
 
@@ -35,7 +36,8 @@ using Texts = std::vector<std::pair<std::string, std::string>>;
 
 /// How scene-linear values reach the display.
 struct DisplayConversion {
-  OCIO_NAMESPACE::ConstCPUProcessorRcPtr cpu;
+  std::shared_ptr<brdfbake_colour_conversion> cpu;  ///< the module's, closed by the module
+  const brdfbake_colour_module* module = nullptr;
   bool srgb = false;   ///< tag the PNG sRGB
   std::string colour;  ///< what was done, for brdfbake:colour
 

@@ -7,12 +7,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <regex>
 #include <set>
+#include <string_view>
 
 namespace fs = std::filesystem;
 
@@ -139,9 +140,21 @@ void remove_temporaries(const std::vector<OutputBatch::Pending>& files, size_t f
 
 }  // namespace
 
+// The names temporary_path() makes: "." STEM ".brdfbake-tmp." 16 lower-case hex digits, then an
+// extension without dots or none (STEM may itself hold the marker: every occurrence is tried). No
+// std::regex: compiling one costs more than the rest of a small bake's start-up.
 bool is_temporary_name(const std::string& name) {
-  static const std::regex pattern(R"(\..*\.brdfbake-tmp\.[0-9a-f]{16}(\.[^.]*)?)");
-  return std::regex_match(name, pattern);
+  constexpr std::string_view marker = ".brdfbake-tmp.";
+  const std::string_view n = name;
+  if (n.empty() || n[0] != '.') return false;
+  auto hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
+  for (size_t p = n.find(marker, 1); p != std::string_view::npos; p = n.find(marker, p + 1)) {
+    const std::string_view rest = n.substr(p + marker.size());
+    if (rest.size() < 16 || !std::all_of(rest.begin(), rest.begin() + 16, hex)) continue;
+    const std::string_view extension = rest.substr(16);
+    if (extension.empty() || (extension[0] == '.' && extension.find('.', 1) == std::string_view::npos)) return true;
+  }
+  return false;
 }
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {

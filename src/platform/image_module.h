@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The OpenImageIO module (image_module/abi.h), loaded the first time a command needs it.
-//
-// Where it is looked for, first found wins:
-//   $BRDFBAKE_IMAGE_MODULE   a path to the module; "none" behaves as if it were not installed
-//   BIN/../LIB/brdfbake/libbrdfbake_oiio.so   beside an installed brdfbake (LIB as installed)
-//   the build tree's libbrdfbake_oiio.so      (a build-tree binary, or a program linking the library)
-// Nothing else (no current directory, no LD_LIBRARY_PATH search for the module itself).
+// The OpenImageIO module (image_module/abi.h), libbrdfbake_oiio.so, loaded the first time a command
+// needs it, from $BRDFBAKE_IMAGE_MODULE ("none": not installed), beside an installed brdfbake or
+// from the build tree (platform/module_loader.h).
 #pragma once
 
 #include <string>

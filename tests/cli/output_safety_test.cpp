@@ -12,6 +12,7 @@
 #include <map>
 
 #include "cli_support.h"
+#include "platform/atomic_file.h"
 
 using namespace brdfbake::cli_test;
 
@@ -232,6 +233,20 @@ TEST_F(OutputSafety, ASummaryThatStdoutCannotTakeIsExit2WithNothingChanged) {
   EXPECT_TRUE(one_line(result.out)) << result.out;
   EXPECT_NE(result.out.find("cannot write the summary to standard output: No space left on device"), std::string::npos) << result.out;
   EXPECT_EQ(snapshot(out), before) << "the summary is written before the commit";
+}
+
+// The names a stale-temporary sweep may remove: exactly what temporary_path() makes, nothing near it.
+TEST(TemporaryNames, MatchExactlyThePatternTheWriterMakes) {
+  using brdfbake::is_temporary_name;
+  for (const char* yes : {".dfg.brdfbake-tmp.0123456789abcdef.exr", ".dfg.brdfbake-tmp.0123456789abcdef",
+                          ".a.brdfbake-tmp.x.brdfbake-tmp.ffffffffffffffff.h", "..brdfbake-tmp.0000000000000000.ktx2"}) {
+    EXPECT_TRUE(is_temporary_name(yes)) << yes;
+  }
+  for (const char* no : {"dfg.brdfbake-tmp.0123456789abcdef.exr", ".dfg.brdfbake-tmp.0123456789ABCDEF.exr",
+                         ".dfg.brdfbake-tmp.0123456789abcde.exr", ".dfg.brdfbake-tmp.0123456789abcdef0.exr",
+                         ".dfg.brdfbake-tmp.0123456789abcdef.tar.gz", ".brdfbake-tmp.0123456789abcdef.exr", ".dfg.exr", ""}) {
+    EXPECT_FALSE(is_temporary_name(no)) << no;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Loading brdfbake's optional modules: shared libraries that hold a heavy dependency (OpenImageIO,
+// OpenColorIO) behind a small C table of functions, dlopen()ed the first time a command needs one,
+// so that a command that does not never pays for loading it.
+//
+// Where a module FILE is looked for, first found wins:
+//   $ENV_VARIABLE                  a path to the module; "none" behaves as if it were not installed
+//   BIN/../LIB/brdfbake/FILE       beside an installed brdfbake (LIB as installed)
+//   the build tree's FILE          (a build-tree binary, or a program linking the library)
+//   PREFIX/LIB/brdfbake/FILE       the configured install prefix (a program linking the installed
+//                                  library once the build tree is gone)
+// Nothing else (no current directory, no LD_LIBRARY_PATH search for the module itself).
+#pragma once
+
+#include <string>
+
+namespace brdfbake {
+
+/// One module: its file name, the variable that overrides where it is, its build-tree path, the
+/// exported function returning its table, and the interface version that table must start with.
+struct ModuleSpec {
+  const char* file;
+  const char* env_variable;
+  const char* build_path;
+  const char* entry_symbol;
+  int abi;
+};
+
+/// A module's table (nullptr if there is none) and, if none, why: what was tried.
+struct LoadedModule {
+  const void* table = nullptr;
+  std::string problem;
+};
+
+/// Looks for the module and loads it (RTLD_NOW | RTLD_LOCAL; never unloaded). Every table starts
+/// with its `int abi`, checked against spec.abi.
+LoadedModule load_module(const ModuleSpec& spec);
+
+/// The path the module would be loaded from, or "" when there is none; loads nothing.
+std::string module_path(const ModuleSpec& spec);
+
+}  // namespace brdfbake

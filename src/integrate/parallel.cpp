@@ -3,6 +3,7 @@
 
 #include "platform/cancel.h"
 
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -37,21 +38,30 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   std::mutex lock;
   double done = 0;
   const int64_t stride = spread_stride(count);
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, count, 1),
-      [&](const tbb::blocked_range<int>& r) {
-        for (int k = r.begin(); k != r.end(); ++k) {
-          if (stop_requested()) return;  // the remaining items are skipped; see below
-          const int i = static_cast<int>(k * stride % count);
-          item(i);
-          if (progress) {
-            std::lock_guard<std::mutex> guard(lock);
-            done += w[i];
-            progress(total > 0 ? done / total : 1.0);
+  auto run = [&](int k) {
+    const int i = static_cast<int>(k * stride % count);
+    item(i);
+    if (progress) {
+      std::lock_guard<std::mutex> guard(lock);
+      done += w[i];
+      progress(total > 0 ? done / total : 1.0);
+    }
+  };
+  // One worker allowed (-j 1) or one item: the calling thread does them, and TBB's pool (its
+  // threads, its allocator library) is never started, a third of a small bake's start-up.
+  if (count <= 1 || tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1) {
+    for (int k = 0; k < count && !stop_requested(); ++k) run(k);
+  } else {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, count, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int k = r.begin(); k != r.end(); ++k) {
+            if (stop_requested()) return;  // the remaining items are skipped; see below
+            run(k);
           }
-        }
-      },
-      tbb::simple_partitioner());
+        },
+        tbb::simple_partitioner());
+  }
   throw_if_stopped();
 }
 

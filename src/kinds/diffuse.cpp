@@ -13,6 +13,7 @@
 #include "brdfbake/physics/constants.h"
 #include "physics/disney.h"
 #include "brdfbake/tables/kind.h"
+#include "integrate/estimate.h"
 #include "kinds/expected_error.h"
 
 namespace brdfbake {
@@ -29,12 +30,18 @@ struct DiffuseOrder {
   int n_mu, n_phi;
 };
 
-/// The two orders (value, then error reference) at each ladder level. After the phi sum of a rule
-/// symmetric about pi/2 the integrand is a polynomial of degree 8 in mu_l (F_D90 is linear in
-/// l.v = mu_l mu_v + sin_l sin_v cos(phi)), which 5 nodes integrate exactly; the phi rule is what
-/// converges (cos^2 phi on [0, pi]), so the orders grow mostly in phi.
-constexpr PerLevel<std::array<DiffuseOrder, 2>> diffuse_orders{
-    {{{5, 5}, {4, 4}}}, {{{6, 6}, {5, 5}}}, {{{6, 6}, {5, 5}}}, {{{6, 7}, {5, 6}}}, {{{7, 9}, {6, 8}}}, {{{8, 12}, {6, 10}}}};
+/// The orders at each ladder level: the value's, then two coarser ones for the error estimate
+/// (integrate/estimate.h: geometric_error). After the phi sum of a rule symmetric about pi/2 the
+/// integrand is a polynomial of degree 8 in mu_l (F_D90 is linear in l.v = mu_l mu_v + sin_l
+/// sin_v cos(phi)), which 5 nodes integrate exactly; the phi rule is what converges (cos^2 phi on
+/// [0, pi]), so the orders grow mostly in phi, and the two coarser orders, exact in mu_l, differ
+/// only in phi.
+constexpr PerLevel<std::array<DiffuseOrder, 3>> diffuse_orders{
+    {{{5, 5}, {5, 4}, {5, 3}}},  {{{6, 6}, {5, 5}, {5, 4}}},   {{{6, 6}, {5, 5}, {5, 4}}},
+    {{{6, 7}, {5, 6}, {5, 5}}},  {{{7, 9}, {6, 8}, {6, 7}}},   {{{8, 12}, {6, 10}, {6, 8}}}};
+
+/// Rounding of a sum of O(1) terms (the Schlick factors), whatever the value's size.
+double rounding(double value) { return 16 * 0x1p-53 * std::max(value, 1.0); }
 
 /// One light direction of the rule: n.l, sin(theta_l), cos(phi_l) and the weight of Fr there.
 struct LightNode {
@@ -67,11 +74,12 @@ double diffuse_albedo(const std::vector<LightNode>& nodes, double mu_v, double r
   return sum;
 }
 
-std::string method_text(const std::string& level, const std::array<DiffuseOrder, 2>& o) {
+std::string method_text(const std::string& level, const std::array<DiffuseOrder, 3>& o) {
   const auto nodes = [](DiffuseOrder d) { return std::to_string(d.n_mu) + " x " + std::to_string(d.n_phi); };
   return "Fd = integral Fr_DisneyDiffuse / pi (n.l) dl by Gauss-Legendre in (mu_l, phi_l), phi_l on [0, pi] by "
-         "mirror symmetry, double precision; error estimate = |" + nodes(o[0]) + " - " + nodes(o[1]) +
-         " nodes| + 64 ulp of max(Fd, 1) (level " + level + ")";
+         "mirror symmetry, double precision, " + nodes(o[0]) + " nodes; error estimate from the geometric "
+         "convergence of the differences to " + nodes(o[1]) + " and " + nodes(o[2]) +
+         " nodes, + 16 ulp of max(Fd, 1) (level " + level + ")";
 }
 
 Table bake(const Job& spec, const ProgressFn& progress) {
@@ -79,8 +87,8 @@ Table bake(const Job& spec, const ProgressFn& progress) {
                        {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1])},
                        {diffuse_channel});
   const std::string level = name(spec.level());
-  const std::array<DiffuseOrder, 2>& orders = diffuse_orders[spec.level()];
-  const std::vector<LightNode> high = light_nodes(orders[0]), low = light_nodes(orders[1]);
+  const std::array<DiffuseOrder, 3>& orders = diffuse_orders[spec.level()];
+  const std::array<std::vector<LightNode>, 3> rules{light_nodes(orders[0]), light_nodes(orders[1]), light_nodes(orders[2])};
   parallel_items(
       t.width(),
       [&](int i) {
@@ -88,10 +96,10 @@ Table bake(const Job& spec, const ProgressFn& progress) {
         for (int j = 0; j < t.height(); ++j) {
           throw_if_stopped();  // per texel: a column of 4096 can take seconds
           const double r = std::sqrt(t.axes[1].parameter_at(j));  // linearRoughness = sqrt(alpha)
-          const double value = diffuse_albedo(high, mu_v, r);
-          t.at(i, j, 0) = value;
-          // The rounding term is relative to the O(1) Schlick factors, not to a small value.
-          t.error_at(i, j, 0) = std::abs(value - diffuse_albedo(low, mu_v, r)) + 64 * 0x1p-53 * std::max(value, 1.0);
+          std::array<double, 3> q;
+          for (int o = 0; o < 3; ++o) q[o] = diffuse_albedo(rules[o], mu_v, r);
+          t.at(i, j, 0) = q[0];
+          t.error_at(i, j, 0) = geometric_error(std::abs(q[0] - q[1]), std::abs(q[1] - q[2]), rounding(q[0])) + rounding(q[0]);
         }
       },
       progress);

@@ -10,6 +10,7 @@
 #include "integrate/gauss_legendre.h"
 #include "physics/fresnel.h"
 #include "brdfbake/tables/kind.h"
+#include "integrate/estimate.h"
 #include "kinds/expected_error.h"
 #include "kinds/ior_keys.h"
 
@@ -27,10 +28,14 @@ const Channel favg_channel{"F_avg", "cosine-weighted average Fresnel reflectance
 /// geometrically for every eta (the first panel, [0, 2^-30], weighs at most 2^-60 in any case).
 Rule1D favg_rule(int n) { return composite(gauss_legendre(n), graded_panels(0, 1, 0, 0x1p-30, 0.25)); }
 
-/// Gauss-Legendre nodes per panel (value, then error reference) at each ladder level: E_avg's
-/// outer orders (eavg.cpp) plus two, as F_avg's integrand is cheap and the production level then
-/// reaches ~1e-14 next to eta = 1, where the branch points come closest.
-constexpr PerLevel<std::array<int, 2>> favg_orders{{7, 5}, {8, 6}, {8, 6}, {9, 7}, {10, 8}, {14, 12}};
+/// Gauss-Legendre nodes per panel at each ladder level: the value's, then two lower orders for the
+/// error estimate (integrate/estimate.h: geometric_error); E_avg's outer orders (eavg.cpp) plus
+/// two, as F_avg's integrand is cheap and the production level then reaches ~1e-14 next to
+/// eta = 1, where the branch points come closest.
+constexpr PerLevel<std::array<int, 3>> favg_orders{{7, 6, 5}, {8, 7, 6}, {8, 7, 6}, {9, 8, 7}, {10, 9, 8}, {14, 13, 12}};
+
+/// Rounding of a sum of O(1) terms: near eta = 1 F is a small difference of such terms.
+double rounding(double value) { return 16 * 0x1p-53 * std::max(value, 1.0); }
 
 template <class F>
 double rule_sum(const Rule1D& rule, F f) {
@@ -65,10 +70,11 @@ Axis favg_axis(const Job& spec) {
 }
 
 std::string method_text(const Job& spec) {
-  const std::array<int, 2>& orders = favg_orders[spec.level()];
-  const std::string rule = "Gauss-Legendre on panels graded towards 0 from 2^-30; error estimate = |" +
-                           std::to_string(orders[0]) + " - " + std::to_string(orders[1]) +
-                           " nodes per panel| + 64 ulp of 1 (level " + name(spec.level()) + ")";
+  const std::array<int, 3>& orders = favg_orders[spec.level()];
+  const std::string rule = "Gauss-Legendre on panels graded towards 0 from 2^-30, " + std::to_string(orders[0]) +
+                           " nodes per panel; error estimate from the geometric convergence of the differences to " +
+                           std::to_string(orders[1]) + " and " + std::to_string(orders[2]) +
+                           " nodes, + 16 ulp of max(F_avg, 1) (level " + name(spec.level()) + ")";
   if (spec.fresnel == FresnelModel::schlick) return "F_avg = 2 integral_0^1 F mu dmu, F Schlick's, in mu by " + rule;
   return "F_avg = 2 integral_0^1 F mu dmu, F exact unpolarised dielectric Fresnel: for eta >= 1 in mu; for eta < 1 "
          "split at the critical cosine mu_c, F = 1 below it (mu_c^2 exactly), above it in t = cos_t (mu dmu = "
@@ -77,8 +83,8 @@ std::string method_text(const Job& spec) {
 
 Table bake(const Job& spec, const ProgressFn& progress) {
   Table t = make_table(spec.name, "favg", {favg_axis(spec)}, {favg_channel});
-  const std::array<int, 2>& orders = favg_orders[spec.level()];
-  const Rule1D high = favg_rule(orders[0]), low = favg_rule(orders[1]);
+  const std::array<int, 3>& orders = favg_orders[spec.level()];
+  const std::array<Rule1D, 3> rules{favg_rule(orders[0]), favg_rule(orders[1]), favg_rule(orders[2])};
   const bool schlick = spec.fresnel == FresnelModel::schlick;
   const auto favg = [schlick](const Rule1D& rule, double p) {
     return schlick ? favg_schlick(rule, p) : favg_dielectric(rule, p);
@@ -86,10 +92,10 @@ Table bake(const Job& spec, const ProgressFn& progress) {
   double deviation = 0;  // Schlick: max |quadrature - closed form|
   for (int i = 0; i < t.width(); ++i) {
     const double p = t.axes[0].parameter_at(i);
-    const double value = favg(high, p);
+    const std::array<double, 3> q{favg(rules[0], p), favg(rules[1], p), favg(rules[2], p)};
+    const double value = q[0];
     t.at(i, 0, 0) = value;
-    // Rounding relative to the O(1) terms: near eta = 1 F is a small difference of such terms.
-    t.error_at(i, 0, 0) = std::abs(value - favg(low, p)) + 64 * 0x1p-53 * std::max(value, 1.0);
+    t.error_at(i, 0, 0) = geometric_error(std::abs(q[0] - q[1]), std::abs(q[1] - q[2]), rounding(value)) + rounding(value);
     if (schlick) deviation = std::max(deviation, std::abs(value - (20 * p + 1) / 21));
     if (progress) progress((i + 1.0) / t.width());
   }

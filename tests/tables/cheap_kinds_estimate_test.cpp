@@ -13,24 +13,12 @@
 #include "../support/tanh_sinh.h"
 #include "brdfbake/tables/bake.h"
 #include "brdfbake/tables/kind.h"
-#include "physics/disney.h"
+#include "../support/diffuse_closed_form.h"
 #include "physics/fresnel.h"
 
 namespace brdfbake {
 namespace {
 
-/// Beta-function moments integral_0^1 m^k (1 - m)^5 dm = k! 5! / (k + 6)!.
-constexpr double N1 = 1.0 / 42, N2 = 1.0 / 168, N3 = 1.0 / 504;
-
-/// The diffuse table's value in closed form (derived in diffuse_test.cpp).
-double diffuse_closed_form(double mu_v, double alpha) {
-  const double r = std::sqrt(alpha), w_v = std::pow(1 - mu_v, 5);
-  const double c0 = disney::energy_bias(r) + r - 1, c1 = r * mu_v;
-  const double linear = 2 * c0 * (N1 + w_v / 2) + 2 * c1 * (N2 + w_v / 3);
-  const double quadratic = 2 * w_v * (c0 * c0 * N1 + 2 * c0 * c1 * N2 + c1 * c1 * N3);
-  const double retro = w_v * r * r * (1 - mu_v * mu_v) * (N1 - N3);
-  return disney::energy_factor(r) * (1 + linear + quadratic + retro);
-}
 
 /// F_avg = 2 integral F mu dmu by tanh-sinh on panels graded towards 0 and split at the critical
 /// cosine: a different rule and a different variable than the kind's.
@@ -84,7 +72,7 @@ TEST(CheapKindEstimates, DiffuseBoundsItsErrorAndIsWithinTenTimesOfIt) {
   for (Level level : all_levels) {
     const Table t = bake(level_spec("diffuse", {32, 32}, level));
     expect_sharp(sharpness(t, [&](int i, int j) {
-                   return diffuse_closed_form(t.axes[0].parameter_at(i), t.axes[1].parameter_at(j));
+                   return test::diffuse_closed_form(t.axes[0].parameter_at(i), t.axes[1].parameter_at(j));
                  }),
                  level);
   }

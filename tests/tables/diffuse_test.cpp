@@ -9,28 +9,13 @@
 
 #include "bake_support.h"
 #include "brdfbake/physics/constants.h"
+#include "../support/diffuse_closed_form.h"
 #include "physics/disney.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 namespace {
 
-/// Beta-function moments integral_0^1 m^k (1 - m)^5 dm = k! 5! / (k + 6)!.
-constexpr double N1 = 1.0 / 42, N2 = 1.0 / 168, N3 = 1.0 / 504;
-
-/// The table's value in closed form, derived apart from the quadrature: with c = cos(phi_l),
-/// F_D90 - 1 = G + b c, G = c0 + c1 mu_l (c0 = bias + r - 1, c1 = r mu_v), b = r sin_l sin_v
-/// (2 (l.h)^2 = 1 + l.v), so the phi average of (1 + g w_l)(1 + g w_v) is
-/// 1 + G (w_l + w_v) + (G^2 + b^2 / 2) w_l w_v, and 2 integral mu_l (...) dmu_l needs only the
-/// moments of mu_l against (1 - mu_l)^5.
-double closed_form(double mu_v, double alpha) {
-  const double r = std::sqrt(alpha), w_v = std::pow(1 - mu_v, 5);
-  const double c0 = disney::energy_bias(r) + r - 1, c1 = r * mu_v;
-  const double linear = 2 * c0 * (N1 + w_v / 2) + 2 * c1 * (N2 + w_v / 3);
-  const double quadratic = 2 * w_v * (c0 * c0 * N1 + 2 * c0 * c1 * N2 + c1 * c1 * N3);
-  const double retro = w_v * r * r * (1 - mu_v * mu_v) * (N1 - N3);
-  return disney::energy_factor(r) * (1 + linear + quadratic + retro);
-}
 
 /// mu = i / 10, alpha = j / 10 (linear roughness axis, nodes).
 Table node_table(std::optional<Level> level = {}) {
@@ -71,14 +56,14 @@ TEST(Diffuse, MatchesTheClosedFormEverywhereWithinItsEstimate) {
   const Table t = node_table();
   EXPECT_LT(t.max_error(), 1e-10);
   for (int i = 0; i < 11; ++i) {
-    for (int j = 0; j < 11; ++j) EXPECT_NEAR(t.at(i, j, 0), closed_form(i / 10.0, j / 10.0), 1e-13) << i << ", " << j;
+    for (int j = 0; j < 11; ++j) EXPECT_NEAR(t.at(i, j, 0), test::diffuse_closed_form(i / 10.0, j / 10.0), 1e-13) << i << ", " << j;
   }
   // The cheapest level errs visibly, and its estimate covers what it errs by.
   const Table draft = node_table(Level::draft);
   double worst = 0;
   for (int i = 0; i < 11; ++i) {
     for (int j = 0; j < 11; ++j) {
-      const double err = std::abs(draft.at(i, j, 0) - closed_form(i / 10.0, j / 10.0));
+      const double err = std::abs(draft.at(i, j, 0) - test::diffuse_closed_form(i / 10.0, j / 10.0));
       EXPECT_LE(err, draft.error[draft.index(i, j, 0, 0)] + 1e-15) << i << ", " << j;  // + the closed form's rounding
       worst = std::max(worst, err);
     }
@@ -130,7 +115,7 @@ TEST(Diffuse, DefaultTableThroughBake) {
   for (int i = 0; i < 128; i += 9) {
     for (int j = 0; j < 128; j += 7) {
       const double mu = t.axes[0].parameter_at(i), alpha = t.axes[1].parameter_at(j);
-      EXPECT_NEAR(t.at(i, j, 0), closed_form(mu, alpha), 1e-7);
+      EXPECT_NEAR(t.at(i, j, 0), test::diffuse_closed_form(mu, alpha), 1e-7);
       EXPECT_LT(t.at(i, j, 0), 1.1);
     }
   }

@@ -18,9 +18,13 @@
 // The variable follows the NDF's width, as in the half-vector quadrature: t = tan(theta) / alpha
 // below t = e^-3, s = ln t up to s = max(s_k, 0) + 4, then theta itself up to pi/2, where the
 // integrand is smooth in theta. Panels are graded geometrically (ratio 2) away from the kink,
-// down to the distance of the mirror singularity at theta = -theta_k.
+// down to the distance of the mirror singularity at theta = -theta_k. A Gaussian tail (Beckmann)
+// ends the rule where D has fallen by e^-45 from the start of the s range.
 //
-// Two Gauss-Legendre orders on the same panels give the value and its error estimate.
+// Each node carries the sine and cosine of theta - theta_k, algebraic from the tangents in the t
+// and s ranges; A + B follows by angle addition, so a node costs one expm1 (or one sincos in the
+// theta range), one atan and, for Beckmann, one exp, all from integrate/fixed_math.h in loops that
+// vectorise. Two Gauss-Legendre orders on the same panels give the value and its error estimate.
 #pragma once
 
 #include <functional>
@@ -46,22 +50,21 @@ struct IsotropicNdf {
   std::function<double(double tan2)> D;
   double alpha;
   bool gaussian_tail;
+  /// D's closed form, when it is GGX's or Beckmann's: then it is inlined into a vectorised loop
+  /// (Beckmann's with fixed_math's exp) instead of called through D.
+  enum class Shape { other, ggx, beckmann } shape = Shape::other;
 };
 
-/// One node of the Lambda integral: tan(theta_m), theta_m - theta_k (exact), and the weight of
-/// the node in d theta_m.
+/// One node of the Lambda integral: tan(theta_m), the sine and cosine of theta_m - theta_k
+/// (exact), and the weight of the node in d theta_m.
 struct LambdaNode {
   double tan_theta;
-  double above_kink;
+  double sin_above, cos_above;
   double weight;
 };
 
 /// Nodes of the rule of `n` points per panel for the Lambda integral at mu in (0, 1).
 std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n);
-
-/// g(theta_m) / 2 = sqrt(A^2 - B^2) - B acos(B / A) written without cancellation, from
-/// A - B = sin(theta_m - theta_k) and A + B = cos(theta_m - theta_o).
-double lambda_phi_integral(double mu, const LambdaNode& node);
 
 /// Lambda(mu) of `ndf` and its error estimate. Lambda(1) = 0; at mu = 0 Lambda is infinite and
 /// the caller must not ask.
@@ -72,7 +75,7 @@ Estimate<1> lambda_numeric(const IsotropicNdf& ndf, double mu, LambdaOrder order
 Estimate<1> charlie_mu_lambda(double mu, double r, const LambdaOrder& order);
 
 /// The orders of the numeric Lambda at each level (max estimate over the 64 x 64 GGX g1 table:
-/// 8/5 7.5e-6, 10/7 5.2e-8, 12/9 3.2e-10, 16/12 3.9e-11, 24/20 3.1e-13).
+/// 8/5 7.5e-6, 10/7 5.2e-8, 12/9 3.3e-10, 16/12 3.9e-11, 24/20 3.2e-13).
 inline constexpr PerLevel<LambdaOrder> lambda_orders{{8, 5}, {10, 7}, {10, 7}, {12, 9}, {16, 12}, {24, 20}};
 
 }  // namespace brdfbake

@@ -20,8 +20,8 @@ namespace {
 
 /// GGX or Beckmann as the numeric Lambda sees it (Charlie has its own rule, charlie_mu_lambda).
 IsotropicNdf ndf_of(Distribution d, double alpha) {
-  if (d == Distribution::ggx) return {[alpha](double t2) { return ggx::D_tan2(t2, alpha); }, alpha, false};
-  return {[alpha](double t2) { return beckmann::D_tan2(t2, alpha); }, alpha, true};
+  if (d == Distribution::ggx) return {[alpha](double t2) { return ggx::D_tan2(t2, alpha); }, alpha, false, IsotropicNdf::Shape::ggx};
+  return {[alpha](double t2) { return beckmann::D_tan2(t2, alpha); }, alpha, true, IsotropicNdf::Shape::beckmann};
 }
 
 /// D(m) for the Monte Carlo samples: Charlie from cos_m (its width alpha = r), else reflection's.
@@ -180,7 +180,7 @@ extern const KindInfo g1_kind{
     .upper_bound = upper_bound,
     .model_attributes = model_attributes,
     // Max estimate over the 64 x 64 GGX table with integrate/smith_lambda.h's lambda_orders.
-    .expected_error = {7.5e-6, 5.2e-8, 5.2e-8, 3.2e-10, 3.9e-11, 3.1e-13},
+    .expected_error = {7.5e-6, 5.2e-8, 5.2e-8, 3.3e-10, 3.9e-11, 3.2e-13},
     .mc_needs_back_facing_normals = true,
 };
 

@@ -25,7 +25,8 @@
 // in those rows each texel replaces the panels next to mu by sub-panels halved towards it, with
 // Lambda interpolated on the panel's own nodes (panel_nodes). The clamp of gltf_fit puts a kink
 // in W where V = 1 (clamp_kinks): a texel splits the panels holding one there. Two orders on the
-// same panels give the value and the estimate; mu = 0 and r = 0 are closed forms.
+// same panels give the value and the estimate; mu = 0 and r = 0 are closed forms. The phi sum
+// runs in fixed blocks of nodes, branch-free with fixed_math's exp and log1p, so it vectorises.
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +35,10 @@
 #include <string>
 
 #include "platform/cancel.h"
+#include "integrate/fixed_math.h"
 #include "integrate/gauss_legendre.h"
 #include "integrate/smith_lambda.h"
+#include "integrate/vector_clones.h"
 #include "physics/charlie.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
@@ -55,7 +58,12 @@ struct SheenOrder {
 constexpr PerLevel<SheenOrder> sheen_orders{
     {6, 4, 6, 4, 2}, {8, 5, 8, 5, 3}, {8, 5, 8, 5, 3}, {10, 7, 10, 7, 4}, {12, 9, 12, 9, 6}, {16, 12, 16, 12, 8}};
 
-/// The phi rule on [0, pi] with its weights doubled (phi and -phi): cos^2(phi / 2) per node.
+/// Nodes of the phi rule evaluated together: a fixed block, so that the loop over it vectorises
+/// the same way at every vector width and the sum over it runs in node order.
+constexpr int phi_block = 8;
+
+/// The phi rule on [0, pi] with its weights doubled (phi and -phi): cos^2(phi / 2) per node,
+/// padded to whole blocks with weight 0.
 struct PhiRule {
   std::vector<double> cos2_half, weight;
 };
@@ -75,6 +83,7 @@ std::vector<PhiRule> phi_rules(int n) {
       p.cos2_half.push_back(c * c);
       p.weight.push_back(2 * r.w[i]);
     }
+    while (p.weight.size() % phi_block) p.cos2_half.push_back(p.cos2_half.back()), p.weight.push_back(0);
     rules.push_back(std::move(p));
   }
   return rules;
@@ -229,16 +238,23 @@ std::vector<LightNode> panel_nodes(const Job& spec, const Row& row, int k, int p
 }
 
 /// P(mu_l) / norm = integral_0^{2 pi} sin(theta_h)^(1/r) dphi on the phi rule; `a` = (s - s_l)^2,
-/// `b` = 4 s s_l, `z` = (mu + mu_l)^2. Nodes whose sin^(1/r) is below e^-80 are skipped: all of
-/// them when even the largest sine, at phi = 0, is.
-double phi_integral(const PhiRule& phi, double a, double b, double z, double half_k) {
-  if (half_k * std::log1p(-z / (a + b + z)) < -80) return 0;
+/// `b` = 4 s s_l, `z` = (mu + mu_l)^2. sin(theta_h) falls as phi runs towards pi: after a block
+/// whose last sin^(1/r) is below e^-80 the rest is skipped, and all of them when even the largest
+/// sine, at phi = 0, is. Within a block every node is computed, branch-free, as
+/// exp(k/2 log1p(-Z / (H + Z))) with fixed_math's exp and log1p: the loop vectorises, and each
+/// lane gives the bits of the scalar path.
+BRDFBAKE_VECTOR_CLONES double phi_integral(const PhiRule& phi, double a, double b, double z, double half_k) {
+  if (half_k * fixed::log1p(-z / (a + b + z)) < -80) return 0;
   double sum = 0;
-  for (size_t j = 0; j < phi.weight.size(); ++j) {
-    const double h = a + b * phi.cos2_half[j];
-    const double exponent = half_k * std::log1p(-z / (h + z));
-    if (exponent < -80) break;  // sin(theta_h) falls as phi runs towards pi: the rest is smaller
-    sum += phi.weight[j] * std::exp(exponent);
+  for (size_t j0 = 0; j0 < phi.weight.size(); j0 += phi_block) {
+    const double* cos2_half = &phi.cos2_half[j0];
+    double exponent[phi_block], power[phi_block];
+    for (int t = 0; t < phi_block; ++t) {
+      exponent[t] = half_k * fixed::log1p(-z / (a + b * cos2_half[t] + z));
+      power[t] = fixed::exp(exponent[t]);
+    }
+    for (int t = 0; t < phi_block; ++t) sum += phi.weight[j0 + t] * power[t];  // in node order
+    if (exponent[phi_block - 1] < -80) break;
   }
   return sum;
 }

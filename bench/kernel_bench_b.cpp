@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// The sheen and g1 kernels at each level of the quadrature ladder (issue 15): ms per texel on one
+// thread (the fastest of `reps` bakes), and the table's max true error against an independent
+// reference next to its max stated estimate. References: g1 GGX and Beckmann, the closed-form
+// Lambda (physics/microfacet.h); sheen, tanh-sinh over (mu_l, phi_l) from the vectors
+// (tests/support/sheen_reference.h). Not Google Benchmark: one line per level, for the report.
+//   kernel_bench_b g1 ggx|beckmann SIZE [REPS]
+//   kernel_bench_b sheen gltf-fit|ashikhmin|smith SIZE [REPS] [finest]
+// With `finest`, the sheen reference is the finest level's table (for sizes whose tanh-sinh
+// reference takes too long); the finest level's own line then shows 0.
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "../tests/support/sheen_reference.h"
+#include "brdfbake/physics/microfacet.h"
+#include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
+
+namespace {
+
+using namespace brdfbake;
+
+/// The max true error and max estimate over every finite texel and channel.
+struct Accuracy {
+  double true_error = 0, estimate = 0;
+  int unbounded = 0;  ///< texels whose estimate is below their true error
+  double worst = 0;   ///< the largest true error / estimate
+};
+
+Accuracy accuracy(const Table& t, const std::vector<double>& reference, int channel) {
+  Accuracy a;
+  const int n = t.channel_count();
+  for (size_t k = 0; k < reference.size(); ++k) {
+    if (!std::isfinite(reference[k])) continue;
+    const double truth = std::abs(t.values[k * n + channel] - reference[k]), e = t.error[k * n + channel];
+    a.true_error = std::max(a.true_error, truth), a.estimate = std::max(a.estimate, e);
+    a.unbounded += truth > e;
+    a.worst = std::max(a.worst, truth / e);
+    if (std::getenv("BENCH_SHOW") && truth > e) std::printf("  unbounded texel %zu: value %.17g ref %.17g est %.3g\n", k, t.values[k * n + channel], reference[k], e);
+  }
+  return a;
+}
+
+Job job_of(const std::string& kind, const std::string& model, int size) {
+  Job s;
+  s.name = "bench";
+  s.kind = &kind_named(kind);
+  s.size = {size, size};
+  s.method = Method::quadrature;
+  if (kind == "g1") s.distribution = model == "beckmann" ? Distribution::beckmann : Distribution::ggx;
+  if (kind == "sheen") {
+    s.distribution = Distribution::charlie;
+    s.visibility = model == "ashikhmin" ? SheenVisibility::ashikhmin : model == "smith" ? SheenVisibility::smith : SheenVisibility::gltf_fit;
+  }
+  return s;
+}
+
+/// The reference at each texel (NaN where the table's value is a closed form or infinite).
+std::vector<double> reference_of(const Job& s, const Table& t) {
+  std::vector<double> ref(static_cast<size_t>(t.width()) * t.height(), NAN);
+  for (int j = 0; j < t.height(); ++j) {
+    for (int i = 0; i < t.width(); ++i) {
+      const double mu = t.axes[0].parameter_at(i), p = t.axes[1].parameter_at(j);
+      if (mu <= 0 || p <= 0) continue;
+      ref[t.index(i, j, 0, 0) / t.channel_count()] =
+          s.kind->name == std::string("g1") ? Lambda(s.distribution, mu, p) : test::reference_E(s.visibility, mu, p);
+    }
+  }
+  return ref;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s g1|sheen MODEL SIZE [REPS] [finest]\n", argv[0]);
+    return 2;
+  }
+  const std::string kind = argv[1], model = argv[2];
+  const int size = std::stoi(argv[3]), reps = argc > 4 ? std::stoi(argv[4]) : 3;
+  const bool finest_reference = argc > 5 && std::string(argv[5]) == "finest";
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  Job s = job_of(kind, model, size);
+  std::vector<double> ref;
+  if (finest_reference) {
+    s.quadrature_level = Level::finest;
+    const Table t = bake(s);
+    for (size_t k = 0; k < t.values.size(); k += t.channel_count()) ref.push_back(t.values[k]);
+  }
+  std::printf("%s %s %dx%d, 1 thread\nlevel        ms/texel   max_true   max_est    est/true  unbounded  worst true/est\n", kind.c_str(),
+              model.c_str(), size, size);
+  for (const Level level : all_levels) {
+    s.quadrature_level = level;
+    double best = INFINITY;
+    Table t;
+    for (int r = 0; r < reps; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      t = bake(s);
+      best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    if (ref.empty()) ref = reference_of(s, t);
+    const Accuracy a = accuracy(t, ref, 0);
+    std::printf("%-12s %9.5f  %9.2e  %9.2e  %8.2f  %9d  %8.2f\n", std::string(name(level)).c_str(), best / (size * size),
+                a.true_error, a.estimate, a.estimate / a.true_error, a.unbounded, a.worst);
+    std::fflush(stdout);
+  }
+}

@@ -8,7 +8,7 @@ namespace brdfbake {
 
 /// The max estimate of the half-vector rule on the 128 x 128 DFG table at each level
 /// (integrate/half_vector_quadrature.cpp): what dfg and energy reach, and what the kinds with no
-/// measured ladder (sheen, diffuse, favg) are assumed to.
+/// measured ladder (diffuse, favg) are assumed to.
 const PerLevel<double>& dfg_expected_error();
 
 }  // namespace brdfbake

@@ -42,7 +42,6 @@
 #include "physics/charlie.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
-#include "kinds/expected_error.h"
 
 namespace brdfbake {
 
@@ -479,7 +478,11 @@ extern const KindInfo sheen_kind{
     .bake = bake,
     .upper_bound = upper_bound,
     .model_attributes = model_attributes,
-    .expected_error = dfg_expected_error(),
+    // Max estimate over the presets' 128 x 128 tables (texel centres, perceptual roughness),
+    // gltf_fit and ashikhmin, at each level (bench/kernel_bench_b.cpp): its own ladder, not dfg's,
+    // so that method = "auto" starts where sheen meets the tolerance and refuses what even
+    // finest cannot reach.
+    .expected_error = {5.8e-5, 2.7e-6, 2.7e-6, 3.3e-8, 1.2e-9, 7.1e-12},
 };
 
 }  // namespace brdfbake

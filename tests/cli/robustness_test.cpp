@@ -210,13 +210,13 @@ TEST_F(Robustness, SigtermStopsMonteCarloAndQuadratureBakesMidItem) {
   // takes or the finest quadrature level, so that one item (a column or row) runs for seconds.
   // Columns of 4096 texels are the items of dfg, energy, g1 and diffuse, rows those of sheen.
   const std::string columns = "[[table]]\nname = \"t\"\nsize = [64, 4096]\n", rows = "[[table]]\nname = \"t\"\nsize = [4096, 64]\n";
-  const std::string mc = "method = \"mc\"\nsamples = 65536\n", finest = "tolerance = 1e-12\n";
+  const std::string mc = "method = \"mc\"\nsamples = 65536\n";
   const std::vector<std::pair<std::string, std::string>> recipes{
       {"mc dfg, vndf-caps", columns + "kind = \"dfg\"\n" + mc + "sampler = \"vndf-caps\"\n"},
       {"mc energy, uniform", columns + "kind = \"energy\"\n" + mc + "sampler = \"uniform\"\n"},
       {"mc g1, ndf", columns + "kind = \"g1\"\n" + mc + "sampler = \"ndf\"\n"},
       {"mc eavg, 2^24 samples a texel", "[[table]]\nname = \"t\"\nsize = [64]\nkind = \"eavg\"\nmethod = \"mc\"\nsamples = 16777216\n"},
-      {"sheen, finest level", rows + "kind = \"sheen\"\n" + finest},
+      {"sheen, finest level", rows + "kind = \"sheen\"\ntolerance = 1e-11\n"},  // sheen's finest states 7.1e-12
       {"glass_eavg, one average per item", "[[table]]\nname = \"t\"\nsize = [64, 64]\nkind = \"glass_eavg\"\ntolerance = 1e-10\n"},
   };
   for (const auto& [what, recipe] : recipes) {

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -224,53 +225,89 @@ void psi_edges(const Texel& t, double c, double w, double lo, double hi, std::ve
   e.erase(std::unique(e.begin(), e.end()), e.end());
 }
 
-/// 2 integral over psi in [lo, hi] of f(n.h) (the mirror half psi < 0 alike).
-template <class F>
-double psi_integral(const Texel& t, const Rule1D& gl, double c, double w, std::pair<double, double> range, const F& f) {
+/// The psi nodes of one outer node c on `range`, appended to `nodes` (with their weights): panels
+/// from psi_edges, clustered at a horizon inside (0, pi).
+void add_psi_nodes(const Texel& t, const Rule1D& gl, double c, double w, std::pair<double, double> range, Rule1D& nodes) {
   const auto [lo, hi] = range;
-  if (hi <= lo) return 0;
+  if (hi <= lo) return;
   // Per-thread scratch: this runs once per outer node, and allocating here cost ~5% of a bake (perf).
   thread_local std::vector<double> e;
-  thread_local Rule1D nodes;
   psi_edges(t, c, w, lo, hi, e);
-  nodes.x.clear(), nodes.w.clear();
   for (size_t i = 0; i + 1 < e.size(); ++i) add_panel(gl, e[i], e[i + 1], i == 0 && lo > 0, i + 2 == e.size() && hi < pi, nodes);
-  double sum = 0;
-  for (int i = 0; i < nodes.size(); ++i) sum += nodes.w[i] * f(c * t.mu + t.s * w * std::cos(nodes.x[i]));
-  return 2 * sum;
 }
 
-/// What part_at_order integrates: E_R, E_T, or what a smooth refraction loses to reflection,
-/// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
-enum class Part { reflection, transmission, smooth_loss };
+/// One part's nodes over h at one order, and what of the integrand does not depend on eta: the
+/// outer rule in c and, per outer node, either the whole psi integral (reflection: only F(c)
+/// depends on eta) or the psi nodes' n.h and D (refraction, whose masking of t does). For eta >= 1
+/// nothing here depends on eta (no total internal reflection, no refraction upwards), so one
+/// HalfVectorNodes serves a whole IOR column of a table.
+struct HalfVectorNodes {
+  Rule1D outer;
+  std::vector<double> reflection;  ///< per outer node: 2 integral D G2_R / mu dpsi
+  std::vector<int> begin;          ///< per outer node + 1: its first psi node (refraction)
+  std::vector<double> hz, weight, d;
+};
 
-/// The part's integral at one order: outer rule in c, inner in psi.
-double part_at_order(const Texel& t, Part part, const Rule1D& gl, const std::vector<Break>& breaks) {
-  const bool transmission = part == Part::transmission;
+/// The psi interval of the h at v.h = c that a refraction part integrates over: the smooth
+/// interface's visible normals, or those of transmission_range.
+std::pair<double, double> refraction_range(const Texel& t, double c, double w) {
+  return t.smooth_refraction ? std::pair{0.0, psi_above(t, c, w, t.z_floor)} : transmission_range(t, c, w);
+}
+
+HalfVectorNodes half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl) {
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
-  const Rule1D outer = piecewise_rule(gl, breaks, lo, 1, finest);
-  const Distribution d = t.model.distribution;
-  double sum = 0;
-  for (int i = 0; i < outer.size(); ++i) {
-    const double c = outer.x[i], w = std::sqrt(sin2_of(c)), f = fresnel::dielectric(c, t.eta);
-    double inner;
+  HalfVectorNodes n;
+  n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
+  const Distribution dist = t.model.distribution;
+  thread_local Rule1D psi;
+  n.begin.push_back(0);
+  for (int i = 0; i < n.outer.size(); ++i) {
+    const double c = n.outer.x[i], w = std::sqrt(sin2_of(c));
+    psi.x.clear(), psi.w.clear();
+    add_psi_nodes(t, gl, c, w, transmission ? refraction_range(t, c, w) : reflection_range(t, c, w), psi);
     if (transmission) {
-      const double k = dielectric::refraction_coefficient(c, t.eta);
-      inner = (1 - f) * psi_integral(t, gl, c, w, transmission_range(t, c, w), [&](double hz) {
-        return D(d, hz, t.alpha) * transmission_masking_over_mu(t, -t.mu / t.eta + k * hz);
-      });
-    } else if (part == Part::reflection) {
-      inner = f * psi_integral(t, gl, c, w, reflection_range(t, c, w), [&](double hz) {
-        return D(d, hz, t.alpha) * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz));
-      });
-    } else {
-      inner = f * psi_integral(t, gl, c, w, {0, psi_above(t, c, w, t.z_floor)}, [&](double hz) {
-        return D(d, hz, t.alpha) / (t.mu + t.mu_lambda_v);
-      });
+      for (int j = 0; j < psi.size(); ++j) {
+        const double hz = c * t.mu + t.s * w * std::cos(psi.x[j]);
+        n.hz.push_back(hz), n.weight.push_back(psi.w[j]), n.d.push_back(D(dist, hz, t.alpha));
+      }
+      n.begin.push_back(static_cast<int>(n.hz.size()));
+      continue;
     }
-    sum += outer.w[i] * c * inner;
+    double sum = 0;
+    for (int j = 0; j < psi.size(); ++j) {
+      const double hz = c * t.mu + t.s * w * std::cos(psi.x[j]);
+      sum += psi.w[j] * (D(dist, hz, t.alpha) * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz)));
+    }
+    n.reflection.push_back(2 * sum);  // the mirror half psi < 0 alike
+  }
+  return n;
+}
+
+/// What part_at_eta integrates: E_R, E_T, or what a smooth refraction loses to reflection,
+/// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
+enum class Part { reflection, transmission, smooth_loss };
+
+/// The part's integral over h at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1).
+double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
+  double sum = 0;
+  for (int i = 0; i < n.outer.size(); ++i) {
+    const double c = n.outer.x[i], f = fresnel::dielectric(c, t.eta);
+    double inner;
+    if (part == Part::reflection) {
+      inner = f * n.reflection[i];
+    } else {
+      const double k = dielectric::refraction_coefficient(c, t.eta);
+      double psi = 0;
+      for (int j = n.begin[i]; j < n.begin[i + 1]; ++j) {
+        const double integrand = part == Part::transmission ? n.d[j] * transmission_masking_over_mu(t, -t.mu / t.eta + k * n.hz[j])
+                                                            : n.d[j] / (t.mu + t.mu_lambda_v);
+        psi += n.weight[j] * integrand;
+      }
+      inner = (part == Part::transmission ? 1 - f : f) * (2 * psi);
+    }
+    sum += n.outer.w[i] * c * inner;
   }
   return sum;
 }
@@ -289,41 +326,76 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
 
 namespace {
 
-/// glass_albedo, without its error estimate (about half the work at the production level) unless
-/// `with_error`.
-Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta, Level level, bool with_error) {
-  Estimate<2> e;
-  if (alpha == 0) {  // a smooth interface: the mirror and Snell's direction
-    const double f = eta == 1 ? 0 : fresnel::dielectric(std::clamp(mu, 0.0, 1.0), eta);  // F(0) = 1 but at eta = 1
-    e.value = {f, 1 - f};
-    e.error = {4 * eps, 4 * eps};
-    return e;
-  }
-  const Texel t = texel_of(model, mu, alpha, eta);
+/// The value orders' and the two estimate orders' nodes of both parts at one texel.
+struct TexelNodes {
+  HalfVectorNodes reflection[3], transmission[3];  ///< at orders high, low, low - 1
+};
+
+TexelNodes texel_nodes(const Texel& t, Level level, bool with_error) {
   const Orders o = orders_at(level);
+  const int orders[3] = {o.high, o.low, o.low - 1};
+  TexelNodes n;
+  for (int k = 0; k < (with_error ? 3 : 1); ++k) {
+    n.reflection[k] = half_vector_nodes(t, false, gauss_legendre(orders[k]));
+    n.transmission[k] = half_vector_nodes(t, true, gauss_legendre(orders[k]));
+  }
+  return n;
+}
+
+/// The albedo at t.eta on nodes made for it, with its error estimate if `with_error`.
+Estimate<2> albedo_on(const Texel& t, const TexelNodes& n, bool with_error) {
+  Estimate<2> e;
   for (int part = 0; part < 2; ++part) {
     // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
     // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
     // own sum of the visible normals is off by ~4e-12 at its finest level).
     const Part p = part == 0 ? Part::reflection : t.smooth_refraction ? Part::smooth_loss : Part::transmission;
-    const std::vector<Break> breaks = edges(t, part == 1);
-    const double high = part_at_order(t, p, gauss_legendre(o.high), breaks);
+    const HalfVectorNodes* nodes = part == 0 ? n.reflection : n.transmission;
+    const double high = part_at_eta(t, p, nodes[0]);
     e.value[part] = p == Part::smooth_loss ? 1 - high : high;
     if (!with_error) continue;
     // Two lower orders, lest one of them agree with the value by chance (a sign change of its
     // error): on 12^3 GGX tables against the finest level, |high - low| or |high - lower| alone
     // fall short of the true error (by up to 15x) at a few texels of the cheaper levels.
-    const double low = part_at_order(t, p, gauss_legendre(o.low), breaks);
-    const double lower = part_at_order(t, p, gauss_legendre(o.low - 1), breaks);
+    const double low = part_at_eta(t, p, nodes[1]), lower = part_at_eta(t, p, nodes[2]);
     e.error[part] = std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * e.value[part];
   }
   return e;
 }
 
+/// The albedo of a smooth interface (alpha = 0): the mirror and Snell's direction.
+Estimate<2> smooth_albedo(double mu, double eta) {
+  const double f = eta == 1 ? 0 : fresnel::dielectric(std::clamp(mu, 0.0, 1.0), eta);  // F(0) = 1 but at eta = 1
+  return {{f, 1 - f}, {4 * eps, 4 * eps}};
+}
+
+/// glass_albedo at every eta of `etas` (one column of a table), without the error estimates
+/// (about half the work at the production level) unless `with_error`. The nodes of every
+/// eta >= 1 are the same, and made once.
+std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
+                                       Level level, bool with_error) {
+  std::vector<Estimate<2>> out;
+  if (alpha == 0) {
+    for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
+    return out;
+  }
+  std::optional<TexelNodes> shared;
+  for (const double eta : etas) {
+    const Texel t = texel_of(model, mu, alpha, eta);
+    if (eta < 1) {
+      out.push_back(albedo_on(t, texel_nodes(t, level, with_error), with_error));
+      continue;
+    }
+    if (!shared) shared = texel_nodes(t, level, with_error);
+    out.push_back(albedo_on(t, *shared, with_error));
+  }
+  return out;
+}
+
 }  // namespace
 
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
-  return albedo(model, mu, alpha, eta, level, true);
+  return albedo_column(model, mu, alpha, {eta}, level, true)[0];
 }
 
 GlassModel glass_model(const Job& spec) {
@@ -412,31 +484,58 @@ Rule1D mu_rule(const Rule1D& gl, double alpha, double eta) {
   return piecewise_rule(gl, breaks, 0, 1, finest);
 }
 
-/// 2 integral E(mu) mu dmu of both parts at one outer order; the inner estimates add up in the
-/// error (if `with_error`: the lower outer order needs only values).
-Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, double eta, Level level, bool with_error) {
-  Estimate<2> sum;
+/// The etas of an axis that share their mu rule and their nodes over h, as indices into `etas`:
+/// all eta >= 1 in one group (no critical cosine), each eta < 1 alone.
+std::vector<std::vector<int>> eta_groups(const std::vector<double>& etas) {
+  std::vector<std::vector<int>> groups(1);
+  for (int z = 0; z < static_cast<int>(etas.size()); ++z) {
+    if (etas[z] >= 1) groups[0].push_back(z);
+    else groups.push_back({z});
+  }
+  if (groups[0].empty()) groups.erase(groups.begin());
+  return groups;
+}
+
+/// 2 integral E(mu) mu dmu of both parts at one outer order for every eta of `etas` (which share
+/// the rule's critical cosine); the inner estimates add up in the error (if `with_error`: the
+/// lower outer order needs only values).
+std::vector<Estimate<2>> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas,
+                                          Level level, bool with_error) {
+  std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
-    throw_if_stopped();  // per node (a texel's albedo): one average can take minutes at the finest level
-    const Estimate<2> e = albedo(m, outer.x[i], alpha, eta, level, with_error);
-    for (int c = 0; c < 2; ++c) {
-      sum.value[c] += 2 * outer.x[i] * outer.w[i] * e.value[c];
-      sum.error[c] += 2 * outer.x[i] * outer.w[i] * e.error[c];
+    throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, level, with_error);
+    for (size_t k = 0; k < etas.size(); ++k) {
+      for (int c = 0; c < 2; ++c) {
+        sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
+        sum[k].error[c] += 2 * outer.x[i] * outer.w[i] * e[k].error[c];
+      }
     }
   }
   return sum;
 }
 
-Estimate<2> glass_average(const GlassModel& m, double alpha, double eta, Level level) {
+/// E_avg of both parts at every eta of `etas` (one group of eta_groups).
+std::vector<Estimate<2>> glass_averages(const GlassModel& m, double alpha, const std::vector<double>& etas, Level level) {
   const Orders o = orders_at(level);
-  const Estimate<2> high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, eta, level, true);
-  const Estimate<2> low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, eta, level, false);
-  Estimate<2> e;
-  for (int c = 0; c < 2; ++c) {
-    e.value[c] = high.value[c];
-    e.error[c] = std::abs(high.value[c] - low.value[c]) + high.error[c] + 64 * eps * high.value[c];
+  const double eta = etas.front();  // the critical cosine of all
+  const auto high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, etas, level, true);
+  const auto low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, etas, level, false);
+  std::vector<Estimate<2>> out(etas.size());
+  for (size_t k = 0; k < etas.size(); ++k) {
+    for (int c = 0; c < 2; ++c) {
+      out[k].value[c] = high[k].value[c];
+      out[k].error[c] = std::abs(high[k].value[c] - low[k].value[c]) + high[k].error[c] + 64 * eps * high[k].value[c];
+    }
   }
-  return e;
+  return out;
+}
+
+/// The relative etas of a table's IOR axis `axis`.
+std::vector<double> etas_of(const Job& spec, const Axis& axis) {
+  std::vector<double> etas;
+  for (int z = 0; z < axis.size; ++z) etas.push_back(glass_eta(spec, axis.parameter_at(z)));
+  return etas;
 }
 
 Table bake_glass(const Job& spec, const ProgressFn& progress) {
@@ -446,11 +545,12 @@ Table bake_glass(const Job& spec, const ProgressFn& progress) {
                        albedo_channels);
   const GlassModel m = glass_model(spec);
   const int nx = t.width(), ny = t.height();
+  const size_t layer = size_t(nx) * ny;
   const Level level = spec.level();
-  parallel_items(nx * ny * t.depth(), [&](int i) {
-    const int x = i % nx, y = i / nx % ny, z = i / nx / ny;
-    const double eta = glass_eta(spec, t.axes[2].parameter_at(z));
-    store(t, i, glass_albedo(m, t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, level));
+  const std::vector<double> etas = etas_of(spec, t.axes[2]);
+  parallel_items(nx * ny, [&](int i) {  // a column over the IOR axis: its texels share their nodes
+    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, level, true);
+    for (size_t z = 0; z < etas.size(); ++z) store(t, i + z * layer, column[z]);
   }, progress);
   describe(t, spec, rule_description(level));
   return t;
@@ -465,9 +565,14 @@ Table bake_glass_eavg(const Job& spec, const ProgressFn& progress) {
   const GlassModel m = glass_model(spec);
   const int nx = t.width();
   const Level level = spec.level();
-  parallel_items(nx * t.height(), [&](int i) {
-    const double eta = glass_eta(spec, t.axes[1].parameter_at(i / nx));
-    store(t, i, glass_average(m, t.axes[0].parameter_at(i % nx), eta, level));
+  const std::vector<double> etas = etas_of(spec, t.axes[1]);
+  parallel_items(nx, [&](int x) {  // a row over the IOR axis
+    for (const std::vector<int>& group : eta_groups(etas)) {
+      std::vector<double> group_etas;
+      for (const int z : group) group_etas.push_back(etas[z]);
+      const auto averages = glass_averages(m, t.axes[0].parameter_at(x), group_etas, level);
+      for (size_t k = 0; k < group.size(); ++k) store(t, x + nx * size_t(group[k]), averages[k]);
+    }
   }, progress);
   const Orders o = orders_at(level);
   describe(t, spec, "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards mu = 0 and split "

@@ -6,6 +6,8 @@ add_executable(quadrature_bench quadrature_bench.cpp)
 target_link_libraries(quadrature_bench PRIVATE brdfbake_core benchmark::benchmark)
 add_executable(monte_carlo_bench monte_carlo_bench.cpp)
 target_link_libraries(monte_carlo_bench PRIVATE brdfbake_core benchmark::benchmark)
+add_executable(glass_bench glass_bench.cpp)
+target_link_libraries(glass_bench PRIVATE brdfbake_core benchmark::benchmark)
 
 add_custom_target(bench
   COMMAND quadrature_bench

@@ -331,8 +331,7 @@ struct TexelNodes {
   HalfVectorNodes reflection[3], transmission[3];  ///< at orders high, low, low - 1
 };
 
-TexelNodes texel_nodes(const Texel& t, Level level, bool with_error) {
-  const Orders o = orders_at(level);
+TexelNodes texel_nodes(const Texel& t, Orders o, bool with_error) {
   const int orders[3] = {o.high, o.low, o.low - 1};
   TexelNodes n;
   for (int k = 0; k < (with_error ? 3 : 1); ++k) {
@@ -373,7 +372,7 @@ Estimate<2> smooth_albedo(double mu, double eta) {
 /// (about half the work at the production level) unless `with_error`. The nodes of every
 /// eta >= 1 are the same, and made once.
 std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
-                                       Level level, bool with_error) {
+                                       Orders orders, bool with_error) {
   std::vector<Estimate<2>> out;
   if (alpha == 0) {
     for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
@@ -383,10 +382,10 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      out.push_back(albedo_on(t, texel_nodes(t, level, with_error), with_error));
+      out.push_back(albedo_on(t, texel_nodes(t, orders, with_error), with_error));
       continue;
     }
-    if (!shared) shared = texel_nodes(t, level, with_error);
+    if (!shared) shared = texel_nodes(t, orders, with_error);
     out.push_back(albedo_on(t, *shared, with_error));
   }
   return out;
@@ -395,7 +394,11 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
 }  // namespace
 
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
-  return albedo_column(model, mu, alpha, {eta}, level, true)[0];
+  return albedo_column(model, mu, alpha, {eta}, orders_at(level), true)[0];
+}
+
+Estimate<2> glass_albedo_at_orders(const GlassModel& model, double mu, double alpha, double eta, int high, int low) {
+  return albedo_column(model, mu, alpha, {eta}, {high, low}, true)[0];
 }
 
 GlassModel glass_model(const Job& spec) {
@@ -504,7 +507,7 @@ std::vector<Estimate<2>> average_at_order(const GlassModel& m, const Rule1D& out
   std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
     throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
-    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, level, with_error);
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, orders_at(level), with_error);
     for (size_t k = 0; k < etas.size(); ++k) {
       for (int c = 0; c < 2; ++c) {
         sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
@@ -549,7 +552,7 @@ Table bake_glass(const Job& spec, const ProgressFn& progress) {
   const Level level = spec.level();
   const std::vector<double> etas = etas_of(spec, t.axes[2]);
   parallel_items(nx * ny, [&](int i) {  // a column over the IOR axis: its texels share their nodes
-    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, level, true);
+    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, orders_at(level), true);
     for (size_t z = 0; z < etas.size(); ++z) store(t, i + z * layer, column[z]);
   }, progress);
   describe(t, spec, rule_description(level));

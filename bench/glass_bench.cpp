@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// Google Benchmark cases for glass (kinds/glass.cpp): a 12 x 12 x 4 table (texel centres,
+// perceptual roughness, IOR 1 ... 3 entering, GGX, the Beta masking of refraction) at each level
+// of the ladder, on 1 thread, with ms per texel, the max true error against the same rule at 20
+// and 16 nodes per panel, the max stated estimate, their ratio, and the smallest estimate / true
+// error of any texel (>= 1: every estimate bounds its error).
+#include <benchmark/benchmark.h>
+#include <oneapi/tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <vector>
+
+#include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
+#include "kinds/glass.h"
+
+namespace {
+
+using namespace brdfbake;
+
+Job ladder_spec(Level level) {
+  Job s;
+  s.name = "bench";
+  s.kind = &kind_named("glass");
+  s.size = {12, 12, 4};
+  s.ior = ior_axis(4, Grid::texel_center, Mapping::linear, 1.0, 3.0);
+  s.method = Method::quadrature;
+  s.quadrature_level = level;
+  return s;
+}
+
+/// The reference of every value of the ladder's table, computed once.
+const std::vector<double>& reference() {
+  static const std::vector<double> r = [] {
+    const Job s = ladder_spec(Level::draft);
+    const Table t = bake(s);
+    std::vector<double> out(t.values.size());
+    for (int z = 0; z < t.depth(); ++z) {
+      for (int y = 0; y < t.height(); ++y) {
+        for (int x = 0; x < t.width(); ++x) {
+          const double eta = glass_eta(s, t.axes[2].parameter_at(z));
+          const Estimate<2> e = glass_albedo_at_orders(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, 20, 16);
+          const size_t i = 3 * (x + t.width() * (y + size_t(t.height()) * z));
+          out[i] = e.value[0], out[i + 1] = e.value[1], out[i + 2] = e.value[0] + e.value[1];
+        }
+      }
+    }
+    return out;
+  }();
+  return r;
+}
+
+void BM_GlassLadder(benchmark::State& state) {
+  const Level level = all_levels[state.range(0)];
+  const std::vector<double>& ref = reference();
+  const oneapi::tbb::global_control one_thread(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+  Table t;
+  double cpu_ms = 0;
+  for (auto _ : state) {
+    const std::clock_t start = std::clock();
+    t = bake(ladder_spec(level));
+    cpu_ms += 1e3 * double(std::clock() - start) / CLOCKS_PER_SEC;
+  }
+  double true_error = 0, estimate = 0, cover = INFINITY;
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double e = std::abs(t.values[i] - ref[i]);
+    true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[i]);
+    if (e > 1e-15) cover = std::min(cover, t.error[i] / e);
+  }
+  state.SetLabel(std::string(name(level)));
+  state.counters["cpu_ms_per_texel"] = cpu_ms / double(state.iterations()) / double(t.values.size() / 3);
+  state.counters["true_error"] = true_error;
+  state.counters["estimate"] = estimate;
+  state.counters["est_over_true"] = estimate / true_error;
+  state.counters["min_texel_cover"] = cover;
+}
+BENCHMARK(BM_GlassLadder)->DenseRange(0, level_count - 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -11,12 +11,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "platform/cancel.h"
 #include "integrate/gauss_legendre.h"
+#include "integrate/fixed_math.h"
+#include "integrate/vector_clones.h"
 #include "physics/dielectric.h"
 #include "physics/fresnel.h"
 #include "tables/keys.h"
@@ -107,6 +108,28 @@ double transmission_masking_over_mu(const Texel& t, double tz) {
       return dielectric::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
   }
   return 0;
+}
+
+/// Whether ggx_beta_integrands computes this texel's refraction integrand (GGX, the Beta form,
+/// mu > 0): the default model, and the costliest (the Gamma ratio at every node and eta).
+bool has_vector_refraction(const Texel& t) {
+  return t.model.distribution == Distribution::ggx && t.model.transmission == TransmissionMasking::height_correlated &&
+         !t.model.masking_only_full_sphere && t.mu > 0 && std::isfinite(t.log_gamma_v);
+}
+
+/// D G2_T / mu at n psi nodes (n.h = hz, D = d) of the outer node with refraction coefficient
+/// k: transmission_masking_over_mu's Beta case as one loop without branches, which GCC
+/// vectorises (fixed_math keeps the bits of the scalar path at every width).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double k, int n, const double* hz, const double* d,
+                                                          double* out) {
+  const double mu = t.mu, eta = t.eta, alpha = t.alpha, log_gamma_v = t.log_gamma_v, lambda_v = t.mu_lambda_v / t.mu;
+  for (int j = 0; j < n; ++j) {
+    const double tz = -mu / eta + k * hz[j];
+    const bool below = tz < 0;  // else t is above the horizon: 0
+    const double x = below ? -tz : 1;
+    const double g2_over_mu = dielectric::beta_masking_given_v(log_gamma_v, lambda_v, ggx::mu_Lambda(x, alpha) / x) / mu;
+    out[j] = below ? d[j] * g2_over_mu : 0;
+  }
 }
 
 /// Appends `rule` mapped to [a, b], its nodes clustered quadratically at the flagged ends
@@ -254,35 +277,44 @@ std::pair<double, double> refraction_range(const Texel& t, double c, double w) {
   return t.smooth_refraction ? std::pair{0.0, psi_above(t, c, w, t.z_floor)} : transmission_range(t, c, w);
 }
 
-HalfVectorNodes half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl) {
+/// n.h = base + amplitude cos(psi) and D(n.h) at n psi nodes: one loop without branches, which
+/// GCC vectorises for GGX (fixed::cos gives the scalar bits at every width).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void normals_at(double base, double amplitude, const double* psi, int n, Distribution dist,
+                                                 double alpha, double* hz, double* d) {
+  for (int j = 0; j < n; ++j) hz[j] = base + amplitude * fixed::cos(psi[j]);
+  if (dist == Distribution::ggx) {
+    for (int j = 0; j < n; ++j) d[j] = ggx::D(hz[j], alpha);
+  } else {
+    for (int j = 0; j < n; ++j) d[j] = D(dist, hz[j], alpha);
+  }
+}
+
+/// Fills `n` (its memory reused: one per thread and order) with the part's nodes at t.
+void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl, HalfVectorNodes& n) {
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
-  HalfVectorNodes n;
   n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
-  const Distribution dist = t.model.distribution;
+  n.reflection.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
   thread_local Rule1D psi;
-  n.begin.push_back(0);
+  thread_local std::vector<double> hz, d;
   for (int i = 0; i < n.outer.size(); ++i) {
     const double c = n.outer.x[i], w = std::sqrt(sin2_of(c));
     psi.x.clear(), psi.w.clear();
     add_psi_nodes(t, gl, c, w, transmission ? refraction_range(t, c, w) : reflection_range(t, c, w), psi);
+    hz.resize(psi.size()), d.resize(psi.size());
+    normals_at(c * t.mu, t.s * w, psi.x.data(), psi.size(), t.model.distribution, t.alpha, hz.data(), d.data());
     if (transmission) {
-      for (int j = 0; j < psi.size(); ++j) {
-        const double hz = c * t.mu + t.s * w * std::cos(psi.x[j]);
-        n.hz.push_back(hz), n.weight.push_back(psi.w[j]), n.d.push_back(D(dist, hz, t.alpha));
-      }
+      n.hz.insert(n.hz.end(), hz.begin(), hz.end());
+      n.d.insert(n.d.end(), d.begin(), d.end());
+      n.weight.insert(n.weight.end(), psi.w.begin(), psi.w.end());
       n.begin.push_back(static_cast<int>(n.hz.size()));
       continue;
     }
     double sum = 0;
-    for (int j = 0; j < psi.size(); ++j) {
-      const double hz = c * t.mu + t.s * w * std::cos(psi.x[j]);
-      sum += psi.w[j] * (D(dist, hz, t.alpha) * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz)));
-    }
+    for (int j = 0; j < psi.size(); ++j) sum += psi.w[j] * (d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j])));
     n.reflection.push_back(2 * sum);  // the mirror half psi < 0 alike
   }
-  return n;
 }
 
 /// What part_at_eta integrates: E_R, E_T, or what a smooth refraction loses to reflection,
@@ -291,6 +323,7 @@ enum class Part { reflection, transmission, smooth_loss };
 
 /// The part's integral over h at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1).
 double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
+  const bool vector_refraction = part == Part::transmission && has_vector_refraction(t);
   double sum = 0;
   for (int i = 0; i < n.outer.size(); ++i) {
     const double c = n.outer.x[i], f = fresnel::dielectric(c, t.eta);
@@ -299,12 +332,20 @@ double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
       inner = f * n.reflection[i];
     } else {
       const double k = dielectric::refraction_coefficient(c, t.eta);
-      double psi = 0;
-      for (int j = n.begin[i]; j < n.begin[i + 1]; ++j) {
-        const double integrand = part == Part::transmission ? n.d[j] * transmission_masking_over_mu(t, -t.mu / t.eta + k * n.hz[j])
-                                                            : n.d[j] / (t.mu + t.mu_lambda_v);
-        psi += n.weight[j] * integrand;
+      const int first = n.begin[i], count = n.begin[i + 1] - first;
+      thread_local std::vector<double> integrand;
+      integrand.resize(std::max<size_t>(integrand.size(), count));
+      if (vector_refraction) {
+        ggx_beta_integrands(t, k, count, &n.hz[first], &n.d[first], integrand.data());
+      } else {
+        for (int j = 0; j < count; ++j) {
+          const double d = n.d[first + j];
+          integrand[j] = part == Part::transmission ? d * transmission_masking_over_mu(t, -t.mu / t.eta + k * n.hz[first + j])
+                                                    : d / (t.mu + t.mu_lambda_v);
+        }
       }
+      double psi = 0;
+      for (int j = 0; j < count; ++j) psi += n.weight[first + j] * integrand[j];
       inner = (part == Part::transmission ? 1 - f : f) * (2 * psi);
     }
     sum += n.outer.w[i] * c * inner;
@@ -331,14 +372,13 @@ struct TexelNodes {
   HalfVectorNodes reflection[3], transmission[3];  ///< at orders high, low, low - 1
 };
 
-TexelNodes texel_nodes(const Texel& t, Orders o, bool with_error) {
+/// Fills `n` with the nodes of t at orders `o` (the estimate's too if `with_error`).
+void make_texel_nodes(const Texel& t, Orders o, bool with_error, TexelNodes& n) {
   const int orders[3] = {o.high, o.low, o.low - 1};
-  TexelNodes n;
   for (int k = 0; k < (with_error ? 3 : 1); ++k) {
-    n.reflection[k] = half_vector_nodes(t, false, gauss_legendre(orders[k]));
-    n.transmission[k] = half_vector_nodes(t, true, gauss_legendre(orders[k]));
+    make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
+    make_half_vector_nodes(t, true, gauss_legendre(orders[k]), n.transmission[k]);
   }
-  return n;
 }
 
 /// The albedo at t.eta on nodes made for it, with its error estimate if `with_error`.
@@ -378,15 +418,18 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
     for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
     return out;
   }
-  std::optional<TexelNodes> shared;
+  // Per-thread: the nodes' memory is reused from column to column (no allocation once warm).
+  thread_local TexelNodes shared, own;
+  bool made = false;
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      out.push_back(albedo_on(t, texel_nodes(t, orders, with_error), with_error));
+      make_texel_nodes(t, orders, with_error, own);
+      out.push_back(albedo_on(t, own, with_error));
       continue;
     }
-    if (!shared) shared = texel_nodes(t, orders, with_error);
-    out.push_back(albedo_on(t, *shared, with_error));
+    if (!made) make_texel_nodes(t, orders, with_error, shared), made = true;
+    out.push_back(albedo_on(t, shared, with_error));
   }
   return out;
 }

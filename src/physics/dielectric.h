@@ -11,6 +11,8 @@
 #include <array>
 #include <cmath>
 
+#include "integrate/fixed_math.h"
+
 namespace brdfbake::dielectric {
 
 using Vec = std::array<double, 3>;
@@ -85,13 +87,13 @@ inline double stirling_series(double z) {
 /// shifted by 8 (the recurrence Gamma(x + 1) = x Gamma(x), one log of the ratio of the two
 /// products, which stay finite below 2^90) into the range of stirling_series, and the difference
 /// of the Stirling terms written so that nothing large cancels: (z1 - 1/2) ln z1 - (z2 - 1/2) ln z2
-/// + d = -(z1 - 1/2) log1p(d / z1) - d ln z2 + d. Three logs for two lgamma (glass's costliest piece).
+/// + d = -(z1 - 1/2) log1p(d / z1) - d ln z2 + d. Three of fixed_math's logs for two lgamma (glass's costliest piece).
 inline double log_gamma_ratio(double x, double d) {
   constexpr int shift = 8;
   double num = 1, den = 1;
   for (int j = 0; j < shift; ++j) num *= x + j, den *= x + d + j;
   const double z1 = x + shift, z2 = z1 + d;
-  return -(z1 - 0.5) * std::log1p(d / z1) - d * std::log(z2) + d + stirling_series(z1) - stirling_series(z2) - std::log(num / den);
+  return -(z1 - 0.5) * fixed::log1p(d / z1) - d * fixed::log(z2) + d + stirling_series(z1) - stirling_series(z2) - fixed::log(num / den);
 }
 
 /// Height-correlated masking-shadowing of refraction, the Beta function B(1 + Lambda_v,
@@ -100,9 +102,12 @@ inline double log_gamma_ratio(double x, double d) {
 /// The same with ln Gamma(1 + Lambda_v) given, for a quadrature that keeps v fixed; the Gamma
 /// ratio of t by log_gamma_ratio.
 inline double beta_masking_given_v(double log_gamma_v, double lambda_v, double lambda_t) {
-  // B(1 + a, 1 + b) <= 1 / (1 + max(a, b)): below 2^-88 past log_gamma_ratio's range
-  if (!(lambda_v + lambda_t < 0x1p89)) return 0;
-  return std::exp(log_gamma_v + log_gamma_ratio(1 + lambda_t, 1 + lambda_v));
+  // B(1 + a, 1 + b) <= 1 / (1 + max(a, b)): below 2^-88 past log_gamma_ratio's range. Selects, no
+  // branch, so that loops over nodes vectorise (fixed_math's exp and logs give the same bits).
+  const bool in_range = lambda_v + lambda_t < 0x1p89;
+  const double a = in_range ? lambda_v : 0, b = in_range ? lambda_t : 0;
+  const double beta = fixed::exp(log_gamma_v + log_gamma_ratio(1 + b, 1 + a));
+  return in_range ? beta : 0;
 }
 
 inline double beta_masking(double lambda_v, double lambda_t) {

@@ -22,7 +22,6 @@
 #include "physics/fresnel.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
-#include "kinds/expected_error.h"
 #include "kinds/ior_keys.h"
 
 namespace brdfbake {
@@ -658,11 +657,12 @@ Attributes model_attributes(const Job& job) {
 
 constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
 
-/// Glass estimates run ~100x the DFG's at the same level (16^3 Cycles table: 3e-8 at
-/// production), so that auto does not bake the cheaper rungs only to discard them.
-PerLevel<double> expected_error() {
-  return per_level([](Level l) { return 100 * dfg_expected_error()[l]; });
-}
+/// The max estimate of each level, measured with this file's rule (2026-12) on the
+/// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
+/// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
+/// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
+constexpr PerLevel<double> glass_expected_error{2.7e-3, 9e-5, 2.7e-6, 2.3e-7, 2.3e-8, 8.1e-10};
+constexpr PerLevel<double> glass_eavg_expected_error{2.5e-3, 7.5e-5, 2.1e-6, 7.5e-8, 5e-10, 1e-11};
 
 }  // namespace
 
@@ -677,7 +677,7 @@ extern const KindInfo glass_kind{
     .channels = glass_channels,
     .bake = bake_glass,
     .model_attributes = model_attributes,
-    .expected_error = expected_error(),
+    .expected_error = glass_expected_error,
 };
 
 extern const KindInfo glass_eavg_kind{
@@ -688,7 +688,7 @@ extern const KindInfo glass_eavg_kind{
     .channels = glass_eavg_channels,
     .bake = bake_glass_eavg,
     .model_attributes = model_attributes,
-    .expected_error = expected_error(),
+    .expected_error = glass_eavg_expected_error,
 };
 
 }  // namespace brdfbake

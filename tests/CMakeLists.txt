@@ -31,6 +31,7 @@ brdfbake_test(tables_test tables/dfg_test.cpp tables/energy_test.cpp tables/g1_t
 brdfbake_test(sheen_test tables/sheen_test.cpp physics/charlie_test.cpp)
 brdfbake_test(diffuse_favg_test tables/diffuse_test.cpp tables/favg_test.cpp)
 brdfbake_test(glass_test tables/glass_test.cpp)
+brdfbake_test(glass_estimate_test tables/glass_estimate_test.cpp)
 brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp COST 100)
 add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)

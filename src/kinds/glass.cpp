@@ -7,6 +7,16 @@
 // acos(...) for each c. The inner rule in psi ends exactly at those edges; the outer rule in c
 // is split where an edge appears (a square-root point, removed by clustering the nodes there) and
 // graded towards the NDF's lobe at h = n (c = mu, psi = 0).
+// For eta >= 1 none of these edges depends on eta (no total internal reflection, no refraction
+// upwards), so a table's column over the IOR axis makes its nodes, D and the reflection's psi
+// integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
+// default model (GGX, the Beta masking) is one branch-free loop on fixed_math, vectorised.
+// The error estimate of each part is max |value - the same panels at two lower orders|: on a
+// 12 x 12 x 4 table against the rule at 20 nodes per panel it bounds the true error at every
+// texel of every level (bench/glass_bench.cpp, tests/tables/glass_estimate_test.cpp), 8x above
+// it at the production level and 60 - 16000x at the cheaper ones, whose true errors (1.6e-7 at
+// draft) it cannot see: the error of Gauss-Legendre panels at the grazing layer of G2 oscillates
+// in sign with the order, and sharper difference-based estimates failed to bound it there.
 #include "kinds/glass.h"
 
 #include <algorithm>

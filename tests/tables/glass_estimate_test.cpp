@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// glass and glass_eavg: the error estimate of every ladder level against the true error, taken
+// from the same rule far past its finest level (20 nodes per panel, its own estimate from 16 and
+// 15), where the integrand is resolved to ~1e-11; and how far above the true error it sits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "bake_support.h"
+#include "brdfbake/tables/bake.h"
+#include "kinds/glass.h"
+
+namespace brdfbake {
+namespace {
+
+/// The reference: 20 nodes per panel.
+Estimate<2> reference(const GlassModel& m, double mu, double alpha, double eta) {
+  return glass_albedo_at_orders(m, mu, alpha, eta, 20, 16);
+}
+
+TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
+  // Grazing and normal views, smooth to rough, both sides of the interface (eta < 1 with total
+  // internal reflection), both NDFs and the three forms of refraction masking.
+  const GlassModel models[] = {
+      {Distribution::ggx, Masking::height_correlated, TransmissionMasking::height_correlated},
+      {Distribution::ggx, Masking::height_correlated, TransmissionMasking::pbrt_cycles},
+      {Distribution::beckmann, Masking::separable, TransmissionMasking::separable},
+  };
+  for (const GlassModel& m : models) {
+    for (const double mu : {0.03, 0.3, 0.85}) {
+      for (const double alpha : {0.04, 0.3, 0.9}) {
+        for (const double eta : {1.5, 1 / 1.5}) {
+          const Estimate<2> ref = reference(m, mu, alpha, eta);
+          for (const Level level : all_levels) {
+            const Estimate<2> e = glass_albedo(m, mu, alpha, eta, level);
+            for (int c = 0; c < 2; ++c) {
+              // The reference's own error counts only at the finest level, whose error is of its size.
+              const double slack = level == Level::finest ? ref.error[c] : 0;
+              EXPECT_LE(std::abs(e.value[c] - ref.value[c]), e.error[c] + slack)
+                  << name(level) << " " << name(m.distribution) << " mu " << mu << " alpha " << alpha << " eta " << eta << " part " << c;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
+  // bench/glass_bench.cpp's table: 12 x 12 x 4 texel centres, perceptual roughness, IOR 1 ... 3.
+  Job s;
+  s.name = "t";
+  s.kind = &kind_named("glass");
+  s.size = {12, 12, 4};
+  s.ior = ior_axis(4, Grid::texel_center, Mapping::linear, 1.0, 3.0);
+  s.method = Method::quadrature;
+  s.quadrature_level = Level::production;
+  const Table t = bake(s);
+  double true_error = 0, estimate = 0;
+  for (int z = 0; z < 4; ++z) {
+    for (int y = 0; y < 12; ++y) {
+      for (int x = 0; x < 12; ++x) {
+        const Estimate<2> ref = reference(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y),
+                                          glass_eta(s, t.axes[2].parameter_at(z)));
+        for (int c = 0; c < 2; ++c) {
+          const double e = std::abs(t.at(x, y, z, c) - ref.value[c]);
+          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c]) << x << " " << y << " " << z << " part " << c;
+          true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * (x + 12 * (y + 12 * z)) + c]);
+        }
+      }
+    }
+  }
+  EXPECT_GT(true_error, 1e-10);  // measurable
+  EXPECT_LE(estimate, 10 * true_error) << "true " << true_error;
+}
+
+TEST(GlassEavg, EstimatesBoundTheirErrorAgainstTheProductionLevel) {
+  // Two roughness rows at IOR 1.8, entering and leaving (each eta < 1 has its own mu rule, split
+  // at its critical cosine); the production level's own estimate is 1e-9 entering, 9e-8 leaving.
+  Job s = test::node_spec("glass_eavg", {2, 1});
+  s.grid = Grid::texel_center;
+  s.ior = ior_axis(1, Grid::texel_center, Mapping::linear, 1.2, 2.4);
+  for (const GlassSide side : {GlassSide::enter, GlassSide::leave}) {
+    s.side = side;
+    s.quadrature_level = Level::production;
+    const Table production = bake(s);
+    EXPECT_LT(production.max_error(), 2e-7);
+    for (const Level level : {Level::draft, Level::coarse, Level::medium, Level::fine}) {
+      s.quadrature_level = level;
+      const Table t = bake(s);
+      for (size_t i = 0; i < t.values.size(); ++i) {
+        EXPECT_LE(std::abs(t.values[i] - production.values[i]), t.error[i] + production.error[i]) << name(level) << " value " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace brdfbake

@@ -50,13 +50,9 @@ TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
 
 TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
   // bench/glass_bench.cpp's table: 12 x 12 x 4 texel centres, perceptual roughness, IOR 1 ... 3.
-  Job s;
-  s.name = "t";
-  s.kind = &kind_named("glass");
-  s.size = {12, 12, 4};
+  Job s = test::node_spec("glass", {12, 12, 4});
+  s.grid = Grid::texel_center, s.roughness = Mapping::squared, s.quadrature_level = Level::production;
   s.ior = ior_axis(4, Grid::texel_center, Mapping::linear, 1.0, 3.0);
-  s.method = Method::quadrature;
-  s.quadrature_level = Level::production;
   const Table t = bake(s);
   double true_error = 0, estimate = 0;
   for (int z = 0; z < 4; ++z) {

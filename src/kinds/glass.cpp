@@ -32,6 +32,7 @@
 #include "physics/fresnel.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
+#include "kinds/glass_masking.h"
 #include "kinds/ior_keys.h"
 
 namespace brdfbake {
@@ -114,7 +115,7 @@ double transmission_masking_over_mu(const Texel& t, double tz) {
     case TransmissionMasking::separable: return g1v_over_mu * G1(t.model.distribution, -tz, t.alpha);
     case TransmissionMasking::height_correlated:
       if (t.mu == 0 || !std::isfinite(t.log_gamma_v)) return 0;
-      return dielectric::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
+      return glass_masking::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
   }
   return 0;
 }
@@ -136,7 +137,7 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double
     const double tz = -mu / eta + k * hz[j];
     const bool below = tz < 0;  // else t is above the horizon: 0
     const double x = below ? -tz : 1;
-    const double g2_over_mu = dielectric::beta_masking_given_v(log_gamma_v, lambda_v, ggx::mu_Lambda(x, alpha) / x) / mu;
+    const double g2_over_mu = glass_masking::beta_masking_given_v(log_gamma_v, lambda_v, ggx::mu_Lambda(x, alpha) / x) / mu;
     out[j] = below ? d[j] * g2_over_mu : 0;
   }
 }

@@ -155,7 +155,7 @@ std::vector<Case> cases() {
       {"unreachable tolerance", dfg + "size = [8, 8]\ntolerance = 1e-300\n", bake, Class::recipe,
        "key 'tolerance' in table 't' is 1e-300, below 1.5e-13"},
       {"unreachable tolerance for glass", table + "kind = \"glass\"\nsize = [4, 4, 4]\ntolerance = 1e-12\n", bake, Class::recipe,
-       "is 1e-12, below 1.5e-11, which the finest quadrature level (finest) reaches for kind glass"},
+       "is 1e-12, below 8.1e-10, which the finest quadrature level (finest) reaches for kind glass"},
       {"recipe from /dev/zero", "", "bake /dev/zero -q -o {out}", Class::input,
        "/dev/zero: cannot read the recipe file: more than the 65536 bytes it may hold"},
       {"recipe is a directory", "", "bake {dir} -q -o {out}", Class::input, "cannot read the recipe file: it is a directory"},

@@ -12,6 +12,7 @@
 #include "../support/oracles.h"
 #include "bake_support.h"
 #include "integrate/sampling.h"
+#include "kinds/glass_masking.h"
 #include "physics/dielectric.h"
 #include "io/description.h"
 #include "physics/fresnel.h"
@@ -74,18 +75,19 @@ TEST(Dielectric, RefractionAndItsHalfVectorInvertEachOther) {
   }
 }
 
-TEST(Dielectric, LogGammaRatioMatchesLgamma) {
+TEST(GlassMasking, LogGammaRatioMatchesLgamma) {
   // Stirling after a shift against glibc's lgamma, from x = 1 (the largest shift) to Lambda ~
   // 1e9 (a grazing t), up to a few ulps of the largest of the terms summed.
   for (const double x : {1.0, 1.25, 2.0, 3.7, 8.5, 40.0, 1e3, 1e6, 1e9}) {
     for (const double d : {0.0, 1e-9, 0.5, 1.0, 1.3, 7.0, 150.0, 1e4, 1e8}) {
       const double reference = std::lgamma(x) - std::lgamma(x + d);
       const double scale = std::abs(std::lgamma(x)) + std::abs(std::lgamma(x + d)) + 1;
-      EXPECT_NEAR(dielectric::log_gamma_ratio(x, d), reference, 4e-15 * scale) << "x " << x << " d " << d;
+      EXPECT_NEAR(glass_masking::log_gamma_ratio(x, d), reference, 4e-15 * scale) << "x " << x << " d " << d;
     }
   }
-  EXPECT_EQ(dielectric::beta_masking(1e30, 0.5), 0);  // past the ratio's range: B < 2^-88
-  EXPECT_NEAR(dielectric::beta_masking(1, 1), 1.0 / 6, 1e-16);  // B(2, 2) = 1! 1! / 3!
+  EXPECT_EQ(glass_masking::beta_masking_given_v(std::lgamma(1e30), 1e30, 0.5), 0);  // past the ratio's range: B < 2^-88
+  EXPECT_NEAR(glass_masking::beta_masking_given_v(0, 1, 1), 1.0 / 6, 1e-16);  // B(2, 2) = 1! 1! / 3!, ln Gamma(2) = 0
+  EXPECT_NEAR(glass_masking::beta_masking_given_v(std::lgamma(3.5), 2.5, 0.7), dielectric::beta_masking(2.5, 0.7), 1e-15);
 }
 
 TEST(Glass, ReflectionMatchesOracles) {

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// The Beta masking of refraction (Heitz 2014 eq. 101) without lgamma, for glass's inner loops:
+// branch-free and on fixed_math, so that a vectorised loop gives the scalar bits at every width.
+#pragma once
+
+#include "integrate/fixed_math.h"
+
+namespace brdfbake::glass_masking {
+
+/// The Stirling series of ln Gamma(z) - ((z - 1/2) ln z - z + ln(2 pi) / 2), sum over k = 1 ... 7
+/// of B_2k / (2k (2k - 1) z^(2k - 1)) (Abramowitz & Stegun 6.1.40): for z >= 9 the first term
+/// left out, 3617 / (122400 z^15), is below 1.5e-16.
+inline double stirling_series(double z) {
+  const double r = 1 / z, r2 = r * r;
+  return r * (1.0 / 12 + r2 * (-1.0 / 360 + r2 * (1.0 / 1260 + r2 * (-1.0 / 1680 + r2 * (1.0 / 1188 + r2 * (-691.0 / 360360 + r2 / 156))))));
+}
+
+/// ln Gamma(x) - ln Gamma(x + d) for x >= 1, d >= 0 and x + d < 2^90, without lgamma: both
+/// shifted by 8 (the recurrence Gamma(x + 1) = x Gamma(x), one log of the ratio of the two
+/// products, which stay finite below 2^90) into the range of stirling_series, and the difference
+/// of the Stirling terms written so that nothing large cancels: (z1 - 1/2) ln z1 - (z2 - 1/2) ln z2
+/// + d = -(z1 - 1/2) log1p(d / z1) - d ln z2 + d. Three of fixed_math's logs for two lgamma (glass's costliest piece).
+inline double log_gamma_ratio(double x, double d) {
+  constexpr int shift = 8;
+  double num = 1, den = 1;
+  for (int j = 0; j < shift; ++j) num *= x + j, den *= x + d + j;
+  const double z1 = x + shift, z2 = z1 + d;
+  return -(z1 - 0.5) * fixed::log1p(d / z1) - d * fixed::log(z2) + d + stirling_series(z1) - stirling_series(z2) - fixed::log(num / den);
+}
+
+/// The height-correlated masking of refraction B(1 + Lambda_v, 1 + Lambda_t) (Heitz 2014 eq.
+/// 101, dielectric::beta_masking_given_v) with ln Gamma(1 + Lambda_v) given, for a quadrature that
+/// keeps v fixed, and the Gamma ratio of t by log_gamma_ratio.
+inline double beta_masking_given_v(double log_gamma_v, double lambda_v, double lambda_t) {
+  // B(1 + a, 1 + b) <= 1 / (1 + max(a, b)): below 2^-88 past log_gamma_ratio's range. Selects, no
+  // branch, so that loops over nodes vectorise (fixed_math's exp and logs give the same bits).
+  const bool in_range = lambda_v + lambda_t < 0x1p89;
+  const double a = in_range ? lambda_v : 0, b = in_range ? lambda_t : 0;
+  const double beta = fixed::exp(log_gamma_v + log_gamma_ratio(1 + b, 1 + a));
+  return in_range ? beta : 0;
+}
+
+}  // namespace brdfbake::glass_masking

@@ -7,6 +7,16 @@
 // acos(...) for each c. The inner rule in psi ends exactly at those edges; the outer rule in c
 // is split where an edge appears (a square-root point, removed by clustering the nodes there) and
 // graded towards the NDF's lobe at h = n (c = mu, psi = 0).
+// For eta >= 1 none of these edges depends on eta (no total internal reflection, no refraction
+// upwards), so a table's column over the IOR axis makes its nodes, D and the reflection's psi
+// integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
+// default model (GGX, the Beta masking) is one branch-free loop on fixed_math, vectorised.
+// The error estimate of each part is max |value - the same panels at two lower orders|: on a
+// 12 x 12 x 4 table against the rule at 20 nodes per panel it bounds the true error at every
+// texel of every level (bench/glass_bench.cpp, tests/tables/glass_estimate_test.cpp), 8x above
+// it at the production level and 60 - 16000x at the cheaper ones, whose true errors (1.6e-7 at
+// draft) it cannot see: the error of Gauss-Legendre panels at the grazing layer of G2 oscillates
+// in sign with the order, and sharper difference-based estimates failed to bound it there.
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -16,11 +26,13 @@
 
 #include "platform/cancel.h"
 #include "integrate/gauss_legendre.h"
+#include "integrate/fixed_math.h"
+#include "integrate/vector_clones.h"
 #include "physics/dielectric.h"
 #include "physics/fresnel.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
-#include "kinds/expected_error.h"
+#include "kinds/glass_masking.h"
 #include "kinds/ior_keys.h"
 
 namespace brdfbake {
@@ -103,9 +115,31 @@ double transmission_masking_over_mu(const Texel& t, double tz) {
     case TransmissionMasking::separable: return g1v_over_mu * G1(t.model.distribution, -tz, t.alpha);
     case TransmissionMasking::height_correlated:
       if (t.mu == 0 || !std::isfinite(t.log_gamma_v)) return 0;
-      return dielectric::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
+      return glass_masking::beta_masking_given_v(t.log_gamma_v, t.mu_lambda_v / t.mu, mu_lambda_t / -tz) / t.mu;
   }
   return 0;
+}
+
+/// Whether ggx_beta_integrands computes this texel's refraction integrand (GGX, the Beta form,
+/// mu > 0): the default model, and the costliest (the Gamma ratio at every node and eta).
+bool has_vector_refraction(const Texel& t) {
+  return t.model.distribution == Distribution::ggx && t.model.transmission == TransmissionMasking::height_correlated &&
+         !t.model.masking_only_full_sphere && t.mu > 0 && std::isfinite(t.log_gamma_v);
+}
+
+/// D G2_T / mu at n psi nodes (n.h = hz, D = d) of the outer node with refraction coefficient
+/// k: transmission_masking_over_mu's Beta case as one loop without branches, which GCC
+/// vectorises (fixed_math keeps the bits of the scalar path at every width).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double k, int n, const double* hz, const double* d,
+                                                          double* out) {
+  const double mu = t.mu, eta = t.eta, alpha = t.alpha, log_gamma_v = t.log_gamma_v, lambda_v = t.mu_lambda_v / t.mu;
+  for (int j = 0; j < n; ++j) {
+    const double tz = -mu / eta + k * hz[j];
+    const bool below = tz < 0;  // else t is above the horizon: 0
+    const double x = below ? -tz : 1;
+    const double g2_over_mu = glass_masking::beta_masking_given_v(log_gamma_v, lambda_v, ggx::mu_Lambda(x, alpha) / x) / mu;
+    out[j] = below ? d[j] * g2_over_mu : 0;
+  }
 }
 
 /// Appends `rule` mapped to [a, b], its nodes clustered quadratically at the flagged ends
@@ -224,53 +258,107 @@ void psi_edges(const Texel& t, double c, double w, double lo, double hi, std::ve
   e.erase(std::unique(e.begin(), e.end()), e.end());
 }
 
-/// 2 integral over psi in [lo, hi] of f(n.h) (the mirror half psi < 0 alike).
-template <class F>
-double psi_integral(const Texel& t, const Rule1D& gl, double c, double w, std::pair<double, double> range, const F& f) {
+/// The psi nodes of one outer node c on `range`, appended to `nodes` (with their weights): panels
+/// from psi_edges, clustered at a horizon inside (0, pi).
+void add_psi_nodes(const Texel& t, const Rule1D& gl, double c, double w, std::pair<double, double> range, Rule1D& nodes) {
   const auto [lo, hi] = range;
-  if (hi <= lo) return 0;
+  if (hi <= lo) return;
   // Per-thread scratch: this runs once per outer node, and allocating here cost ~5% of a bake (perf).
   thread_local std::vector<double> e;
-  thread_local Rule1D nodes;
   psi_edges(t, c, w, lo, hi, e);
-  nodes.x.clear(), nodes.w.clear();
   for (size_t i = 0; i + 1 < e.size(); ++i) add_panel(gl, e[i], e[i + 1], i == 0 && lo > 0, i + 2 == e.size() && hi < pi, nodes);
-  double sum = 0;
-  for (int i = 0; i < nodes.size(); ++i) sum += nodes.w[i] * f(c * t.mu + t.s * w * std::cos(nodes.x[i]));
-  return 2 * sum;
 }
 
-/// What part_at_order integrates: E_R, E_T, or what a smooth refraction loses to reflection,
-/// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
-enum class Part { reflection, transmission, smooth_loss };
+/// One part's nodes over h at one order, and what of the integrand does not depend on eta: the
+/// outer rule in c and, per outer node, either the whole psi integral (reflection: only F(c)
+/// depends on eta) or the psi nodes' n.h and D (refraction, whose masking of t does). For eta >= 1
+/// nothing here depends on eta (no total internal reflection, no refraction upwards), so one
+/// HalfVectorNodes serves a whole IOR column of a table.
+struct HalfVectorNodes {
+  Rule1D outer;
+  std::vector<double> reflection;  ///< per outer node: 2 integral D G2_R / mu dpsi
+  std::vector<int> begin;          ///< per outer node + 1: its first psi node (refraction)
+  std::vector<double> hz, weight, d;
+};
 
-/// The part's integral at one order: outer rule in c, inner in psi.
-double part_at_order(const Texel& t, Part part, const Rule1D& gl, const std::vector<Break>& breaks) {
-  const bool transmission = part == Part::transmission;
+/// The psi interval of the h at v.h = c that a refraction part integrates over: the smooth
+/// interface's visible normals, or those of transmission_range.
+std::pair<double, double> refraction_range(const Texel& t, double c, double w) {
+  return t.smooth_refraction ? std::pair{0.0, psi_above(t, c, w, t.z_floor)} : transmission_range(t, c, w);
+}
+
+/// n.h = base + amplitude cos(psi) and D(n.h) at n psi nodes: one loop without branches, which
+/// GCC vectorises for GGX (fixed::cos gives the scalar bits at every width).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void normals_at(double base, double amplitude, const double* psi, int n, Distribution dist,
+                                                 double alpha, double* hz, double* d) {
+  for (int j = 0; j < n; ++j) hz[j] = base + amplitude * fixed::cos(psi[j]);
+  if (dist == Distribution::ggx) {
+    for (int j = 0; j < n; ++j) d[j] = ggx::D(hz[j], alpha);
+  } else {
+    for (int j = 0; j < n; ++j) d[j] = D(dist, hz[j], alpha);
+  }
+}
+
+/// Fills `n` (its memory reused: one per thread and order) with the part's nodes at t.
+void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl, HalfVectorNodes& n) {
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
-  const Rule1D outer = piecewise_rule(gl, breaks, lo, 1, finest);
-  const Distribution d = t.model.distribution;
-  double sum = 0;
-  for (int i = 0; i < outer.size(); ++i) {
-    const double c = outer.x[i], w = std::sqrt(sin2_of(c)), f = fresnel::dielectric(c, t.eta);
-    double inner;
+  n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
+  n.reflection.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
+  thread_local Rule1D psi;
+  thread_local std::vector<double> hz, d;
+  for (int i = 0; i < n.outer.size(); ++i) {
+    const double c = n.outer.x[i], w = std::sqrt(sin2_of(c));
+    psi.x.clear(), psi.w.clear();
+    add_psi_nodes(t, gl, c, w, transmission ? refraction_range(t, c, w) : reflection_range(t, c, w), psi);
+    hz.resize(psi.size()), d.resize(psi.size());
+    normals_at(c * t.mu, t.s * w, psi.x.data(), psi.size(), t.model.distribution, t.alpha, hz.data(), d.data());
     if (transmission) {
-      const double k = dielectric::refraction_coefficient(c, t.eta);
-      inner = (1 - f) * psi_integral(t, gl, c, w, transmission_range(t, c, w), [&](double hz) {
-        return D(d, hz, t.alpha) * transmission_masking_over_mu(t, -t.mu / t.eta + k * hz);
-      });
-    } else if (part == Part::reflection) {
-      inner = f * psi_integral(t, gl, c, w, reflection_range(t, c, w), [&](double hz) {
-        return D(d, hz, t.alpha) * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz));
-      });
-    } else {
-      inner = f * psi_integral(t, gl, c, w, {0, psi_above(t, c, w, t.z_floor)}, [&](double hz) {
-        return D(d, hz, t.alpha) / (t.mu + t.mu_lambda_v);
-      });
+      n.hz.insert(n.hz.end(), hz.begin(), hz.end());
+      n.d.insert(n.d.end(), d.begin(), d.end());
+      n.weight.insert(n.weight.end(), psi.w.begin(), psi.w.end());
+      n.begin.push_back(static_cast<int>(n.hz.size()));
+      continue;
     }
-    sum += outer.w[i] * c * inner;
+    double sum = 0;
+    for (int j = 0; j < psi.size(); ++j) sum += psi.w[j] * (d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j])));
+    n.reflection.push_back(2 * sum);  // the mirror half psi < 0 alike
+  }
+}
+
+/// What part_at_eta integrates: E_R, E_T, or what a smooth refraction loses to reflection,
+/// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
+enum class Part { reflection, transmission, smooth_loss };
+
+/// The part's integral over h at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1).
+double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
+  const bool vector_refraction = part == Part::transmission && has_vector_refraction(t);
+  double sum = 0;
+  for (int i = 0; i < n.outer.size(); ++i) {
+    const double c = n.outer.x[i], f = fresnel::dielectric(c, t.eta);
+    double inner;
+    if (part == Part::reflection) {
+      inner = f * n.reflection[i];
+    } else {
+      const double k = dielectric::refraction_coefficient(c, t.eta);
+      const int first = n.begin[i], count = n.begin[i + 1] - first;
+      thread_local std::vector<double> integrand;
+      integrand.resize(std::max<size_t>(integrand.size(), count));
+      if (vector_refraction) {
+        ggx_beta_integrands(t, k, count, &n.hz[first], &n.d[first], integrand.data());
+      } else {
+        for (int j = 0; j < count; ++j) {
+          const double d = n.d[first + j];
+          integrand[j] = part == Part::transmission ? d * transmission_masking_over_mu(t, -t.mu / t.eta + k * n.hz[first + j])
+                                                    : d / (t.mu + t.mu_lambda_v);
+        }
+      }
+      double psi = 0;
+      for (int j = 0; j < count; ++j) psi += n.weight[first + j] * integrand[j];
+      inner = (part == Part::transmission ? 1 - f : f) * (2 * psi);
+    }
+    sum += n.outer.w[i] * c * inner;
   }
   return sum;
 }
@@ -289,41 +377,81 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
 
 namespace {
 
-/// glass_albedo, without its error estimate (about half the work at the production level) unless
-/// `with_error`.
-Estimate<2> albedo(const GlassModel& model, double mu, double alpha, double eta, Level level, bool with_error) {
-  Estimate<2> e;
-  if (alpha == 0) {  // a smooth interface: the mirror and Snell's direction
-    const double f = eta == 1 ? 0 : fresnel::dielectric(std::clamp(mu, 0.0, 1.0), eta);  // F(0) = 1 but at eta = 1
-    e.value = {f, 1 - f};
-    e.error = {4 * eps, 4 * eps};
-    return e;
+/// The value orders' and the two estimate orders' nodes of both parts at one texel.
+struct TexelNodes {
+  HalfVectorNodes reflection[3], transmission[3];  ///< at orders high, low, low - 1
+};
+
+/// Fills `n` with the nodes of t at orders `o` (the estimate's too if `with_error`).
+void make_texel_nodes(const Texel& t, Orders o, bool with_error, TexelNodes& n) {
+  const int orders[3] = {o.high, o.low, o.low - 1};
+  for (int k = 0; k < (with_error ? 3 : 1); ++k) {
+    make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
+    make_half_vector_nodes(t, true, gauss_legendre(orders[k]), n.transmission[k]);
   }
-  const Texel t = texel_of(model, mu, alpha, eta);
-  const Orders o = orders_at(level);
+}
+
+/// The albedo at t.eta on nodes made for it, with its error estimate if `with_error`.
+Estimate<2> albedo_on(const Texel& t, const TexelNodes& n, bool with_error) {
+  Estimate<2> e;
   for (int part = 0; part < 2; ++part) {
     // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
     // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
     // own sum of the visible normals is off by ~4e-12 at its finest level).
     const Part p = part == 0 ? Part::reflection : t.smooth_refraction ? Part::smooth_loss : Part::transmission;
-    const std::vector<Break> breaks = edges(t, part == 1);
-    const double high = part_at_order(t, p, gauss_legendre(o.high), breaks);
+    const HalfVectorNodes* nodes = part == 0 ? n.reflection : n.transmission;
+    const double high = part_at_eta(t, p, nodes[0]);
     e.value[part] = p == Part::smooth_loss ? 1 - high : high;
     if (!with_error) continue;
     // Two lower orders, lest one of them agree with the value by chance (a sign change of its
     // error): on 12^3 GGX tables against the finest level, |high - low| or |high - lower| alone
     // fall short of the true error (by up to 15x) at a few texels of the cheaper levels.
-    const double low = part_at_order(t, p, gauss_legendre(o.low), breaks);
-    const double lower = part_at_order(t, p, gauss_legendre(o.low - 1), breaks);
+    const double low = part_at_eta(t, p, nodes[1]), lower = part_at_eta(t, p, nodes[2]);
     e.error[part] = std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * e.value[part];
   }
   return e;
 }
 
+/// The albedo of a smooth interface (alpha = 0): the mirror and Snell's direction.
+Estimate<2> smooth_albedo(double mu, double eta) {
+  const double f = eta == 1 ? 0 : fresnel::dielectric(std::clamp(mu, 0.0, 1.0), eta);  // F(0) = 1 but at eta = 1
+  return {{f, 1 - f}, {4 * eps, 4 * eps}};
+}
+
+/// glass_albedo at every eta of `etas` (one column of a table), without the error estimates
+/// (about half the work at the production level) unless `with_error`. The nodes of every
+/// eta >= 1 are the same, and made once.
+std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
+                                       Orders orders, bool with_error) {
+  std::vector<Estimate<2>> out;
+  if (alpha == 0) {
+    for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
+    return out;
+  }
+  // Per-thread: the nodes' memory is reused from column to column (no allocation once warm).
+  thread_local TexelNodes shared, own;
+  bool made = false;
+  for (const double eta : etas) {
+    const Texel t = texel_of(model, mu, alpha, eta);
+    if (eta < 1) {
+      make_texel_nodes(t, orders, with_error, own);
+      out.push_back(albedo_on(t, own, with_error));
+      continue;
+    }
+    if (!made) make_texel_nodes(t, orders, with_error, shared), made = true;
+    out.push_back(albedo_on(t, shared, with_error));
+  }
+  return out;
+}
+
 }  // namespace
 
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
-  return albedo(model, mu, alpha, eta, level, true);
+  return albedo_column(model, mu, alpha, {eta}, orders_at(level), true)[0];
+}
+
+Estimate<2> glass_albedo_at_orders(const GlassModel& model, double mu, double alpha, double eta, int high, int low) {
+  return albedo_column(model, mu, alpha, {eta}, {high, low}, true)[0];
 }
 
 GlassModel glass_model(const Job& spec) {
@@ -412,31 +540,58 @@ Rule1D mu_rule(const Rule1D& gl, double alpha, double eta) {
   return piecewise_rule(gl, breaks, 0, 1, finest);
 }
 
-/// 2 integral E(mu) mu dmu of both parts at one outer order; the inner estimates add up in the
-/// error (if `with_error`: the lower outer order needs only values).
-Estimate<2> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, double eta, Level level, bool with_error) {
-  Estimate<2> sum;
+/// The etas of an axis that share their mu rule and their nodes over h, as indices into `etas`:
+/// all eta >= 1 in one group (no critical cosine), each eta < 1 alone.
+std::vector<std::vector<int>> eta_groups(const std::vector<double>& etas) {
+  std::vector<std::vector<int>> groups(1);
+  for (int z = 0; z < static_cast<int>(etas.size()); ++z) {
+    if (etas[z] >= 1) groups[0].push_back(z);
+    else groups.push_back({z});
+  }
+  if (groups[0].empty()) groups.erase(groups.begin());
+  return groups;
+}
+
+/// 2 integral E(mu) mu dmu of both parts at one outer order for every eta of `etas` (which share
+/// the rule's critical cosine); the inner estimates add up in the error (if `with_error`: the
+/// lower outer order needs only values).
+std::vector<Estimate<2>> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas,
+                                          Level level, bool with_error) {
+  std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
-    throw_if_stopped();  // per node (a texel's albedo): one average can take minutes at the finest level
-    const Estimate<2> e = albedo(m, outer.x[i], alpha, eta, level, with_error);
-    for (int c = 0; c < 2; ++c) {
-      sum.value[c] += 2 * outer.x[i] * outer.w[i] * e.value[c];
-      sum.error[c] += 2 * outer.x[i] * outer.w[i] * e.error[c];
+    throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, orders_at(level), with_error);
+    for (size_t k = 0; k < etas.size(); ++k) {
+      for (int c = 0; c < 2; ++c) {
+        sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
+        sum[k].error[c] += 2 * outer.x[i] * outer.w[i] * e[k].error[c];
+      }
     }
   }
   return sum;
 }
 
-Estimate<2> glass_average(const GlassModel& m, double alpha, double eta, Level level) {
+/// E_avg of both parts at every eta of `etas` (one group of eta_groups).
+std::vector<Estimate<2>> glass_averages(const GlassModel& m, double alpha, const std::vector<double>& etas, Level level) {
   const Orders o = orders_at(level);
-  const Estimate<2> high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, eta, level, true);
-  const Estimate<2> low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, eta, level, false);
-  Estimate<2> e;
-  for (int c = 0; c < 2; ++c) {
-    e.value[c] = high.value[c];
-    e.error[c] = std::abs(high.value[c] - low.value[c]) + high.error[c] + 64 * eps * high.value[c];
+  const double eta = etas.front();  // the critical cosine of all
+  const auto high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, etas, level, true);
+  const auto low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, etas, level, false);
+  std::vector<Estimate<2>> out(etas.size());
+  for (size_t k = 0; k < etas.size(); ++k) {
+    for (int c = 0; c < 2; ++c) {
+      out[k].value[c] = high[k].value[c];
+      out[k].error[c] = std::abs(high[k].value[c] - low[k].value[c]) + high[k].error[c] + 64 * eps * high[k].value[c];
+    }
   }
-  return e;
+  return out;
+}
+
+/// The relative etas of a table's IOR axis `axis`.
+std::vector<double> etas_of(const Job& spec, const Axis& axis) {
+  std::vector<double> etas;
+  for (int z = 0; z < axis.size; ++z) etas.push_back(glass_eta(spec, axis.parameter_at(z)));
+  return etas;
 }
 
 Table bake_glass(const Job& spec, const ProgressFn& progress) {
@@ -446,11 +601,12 @@ Table bake_glass(const Job& spec, const ProgressFn& progress) {
                        albedo_channels);
   const GlassModel m = glass_model(spec);
   const int nx = t.width(), ny = t.height();
+  const size_t layer = size_t(nx) * ny;
   const Level level = spec.level();
-  parallel_items(nx * ny * t.depth(), [&](int i) {
-    const int x = i % nx, y = i / nx % ny, z = i / nx / ny;
-    const double eta = glass_eta(spec, t.axes[2].parameter_at(z));
-    store(t, i, glass_albedo(m, t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, level));
+  const std::vector<double> etas = etas_of(spec, t.axes[2]);
+  parallel_items(nx * ny, [&](int i) {  // a column over the IOR axis: its texels share their nodes
+    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, orders_at(level), true);
+    for (size_t z = 0; z < etas.size(); ++z) store(t, i + z * layer, column[z]);
   }, progress);
   describe(t, spec, rule_description(level));
   return t;
@@ -465,9 +621,14 @@ Table bake_glass_eavg(const Job& spec, const ProgressFn& progress) {
   const GlassModel m = glass_model(spec);
   const int nx = t.width();
   const Level level = spec.level();
-  parallel_items(nx * t.height(), [&](int i) {
-    const double eta = glass_eta(spec, t.axes[1].parameter_at(i / nx));
-    store(t, i, glass_average(m, t.axes[0].parameter_at(i % nx), eta, level));
+  const std::vector<double> etas = etas_of(spec, t.axes[1]);
+  parallel_items(nx, [&](int x) {  // a row over the IOR axis
+    for (const std::vector<int>& group : eta_groups(etas)) {
+      std::vector<double> group_etas;
+      for (const int z : group) group_etas.push_back(etas[z]);
+      const auto averages = glass_averages(m, t.axes[0].parameter_at(x), group_etas, level);
+      for (size_t k = 0; k < group.size(); ++k) store(t, x + nx * size_t(group[k]), averages[k]);
+    }
   }, progress);
   const Orders o = orders_at(level);
   describe(t, spec, "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards mu = 0 and split "
@@ -507,11 +668,12 @@ Attributes model_attributes(const Job& job) {
 
 constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
 
-/// Glass estimates run ~100x the DFG's at the same level (16^3 Cycles table: 3e-8 at
-/// production), so that auto does not bake the cheaper rungs only to discard them.
-PerLevel<double> expected_error() {
-  return per_level([](Level l) { return 100 * dfg_expected_error()[l]; });
-}
+/// The max estimate of each level, measured with this file's rule (2026-12) on the
+/// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
+/// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
+/// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
+constexpr PerLevel<double> glass_expected_error{2.7e-3, 9e-5, 2.7e-6, 2.3e-7, 2.3e-8, 8.1e-10};
+constexpr PerLevel<double> glass_eavg_expected_error{2.5e-3, 7.5e-5, 2.1e-6, 7.5e-8, 5e-10, 1e-11};
 
 }  // namespace
 
@@ -526,7 +688,7 @@ extern const KindInfo glass_kind{
     .channels = glass_channels,
     .bake = bake_glass,
     .model_attributes = model_attributes,
-    .expected_error = expected_error(),
+    .expected_error = glass_expected_error,
 };
 
 extern const KindInfo glass_eavg_kind{
@@ -537,7 +699,7 @@ extern const KindInfo glass_eavg_kind{
     .channels = glass_eavg_channels,
     .bake = bake_glass_eavg,
     .model_attributes = model_attributes,
-    .expected_error = expected_error(),
+    .expected_error = glass_eavg_expected_error,
 };
 
 }  // namespace brdfbake

@@ -75,9 +75,8 @@ inline double log_gamma(double x) {
 
 /// Height-correlated masking-shadowing of refraction, the Beta function B(1 + Lambda_v,
 /// 1 + Lambda_t) = Gamma(1 + a) Gamma(1 + b) / Gamma(2 + a + b) (Heitz 2014 eq. 101). 0 when
-/// either Lambda is infinite.
-/// The same with ln Gamma(1 + Lambda_v) given, for a quadrature that keeps v fixed (lgamma is
-/// the costliest piece of the transmission integrand).
+/// either Lambda is infinite. By glibc's lgamma: the reference of kinds/glass_masking.h's, which
+/// glass integrates with.
 inline double beta_masking_given_v(double log_gamma_v, double lambda_v, double lambda_t) {
   if (!std::isfinite(lambda_v) || !std::isfinite(lambda_t)) return 0;
   return std::exp(log_gamma_v + log_gamma(1 + lambda_t) - log_gamma(2 + lambda_v + lambda_t));

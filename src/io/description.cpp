@@ -50,11 +50,22 @@ std::string first_row_text(const Table& t) {
 
 /// The stored error of each channel: "error_bound.R" etc. A table read back from a file keeps the
 /// file's own entries (its values are already rounded, so the rounding would read as 0).
+namespace {
+
+/// A bound in 3 significant digits, rounded up: the text must not state less than the bound.
+std::string bound_text(double b) {
+  if (!(b > 0) || !std::isfinite(b)) return format_number(b, 3);
+  const double unit = std::pow(10.0, std::floor(std::log10(b)) - 2);
+  return format_number(std::ceil(b / unit) * unit, 3);
+}
+
+}  // namespace
+
 void add_error_bound(const Table& t, const std::vector<std::string>& names, Description& d) {
   if (!t.attribute("error_bound").empty()) return;
   const std::vector<double> bound = error_bound(t);
-  d.push_back({"brdfbake:error_bound", format_number(*std::max_element(bound.begin(), bound.end()), 3)});
-  for (int c = 0; c < t.channel_count(); ++c) d.push_back({"brdfbake:error_bound." + names[c], format_number(bound[c], 3)});
+  d.push_back({"brdfbake:error_bound", bound_text(*std::max_element(bound.begin(), bound.end()))});
+  for (int c = 0; c < t.channel_count(); ++c) d.push_back({"brdfbake:error_bound." + names[c], bound_text(bound[c])});
 }
 
 std::string axis_summary(const Axis& a, const std::string& direction) {

@@ -2,11 +2,16 @@
 // Google Benchmark cases for the half-vector quadrature: the 128 x 128 DFG table (A and B,
 // height-correlated GGX, perceptual roughness, texel centres) at each level of the accuracy
 // ladder, on 1 thread and on 2 (columns shared out, wall time), with the table's max error
-// estimate and the cost per node evaluation as counters.
+// estimate, its max TRUE error (against a reference rule finer than the finest level, computed
+// once) and their ratio, and the cost per texel and per node evaluation as counters; and the
+// 1024 x 1024 table on 1 thread, whose time per texel should match the 128 x 128 one's (no
+// allocation per column).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <map>
 #include <thread>
 #include <vector>
 
@@ -19,12 +24,11 @@ namespace {
 using namespace brdfbake;
 using Dfg = reflection::Integrand<reflection::GgxDensity, reflection::GgxHeightCorrelated<>,
                                   reflection::ScaleBias>;
-constexpr int size = 128;
 using DfgTable = std::vector<std::vector<Estimate<2>>>;
 
-double mu_at(int i) { return (i + 0.5) / size; }
+double mu_at(int i, int size) { return (i + 0.5) / size; }
 
-std::vector<double> alphas() {
+std::vector<double> alphas(int size) {
   std::vector<double> a(size);
   for (int j = 0; j < size; ++j) a[j] = ((j + 0.5) / size) * ((j + 0.5) / size);
   return a;
@@ -33,11 +37,13 @@ std::vector<double> alphas() {
 // Cloned and flattened as the table code's integrate_column is.
 BRDFBAKE_FLATTENED_VECTOR_CLONES void column(
     const HalfVectorQuadrature& q, int i, const std::vector<double>& alphas, DfgTable& table) {
-  q.integrate_column(mu_at(i), alphas, Dfg{}, std::span(table[i]));
+  const int size = static_cast<int>(table.size());
+  q.integrate_column(mu_at(i, size), alphas, Dfg{}, std::span(table[i]));
 }
 
 void integrate_table(const HalfVectorQuadrature& q, const std::vector<double>& alphas,
                      DfgTable& table, int threads) {
+  const int size = static_cast<int>(table.size());
   if (threads == 1) {
     for (int i = 0; i < size; ++i) column(q, i, alphas, table);
     return;
@@ -71,46 +77,99 @@ struct CountingIntegrand {
 };
 
 long evaluations(const HalfVectorQuadrature& q, const std::vector<double>& alphas) {
+  const int size = static_cast<int>(alphas.size());
   long count = 0;
   std::vector<Estimate<1>> out(size);
   for (int i = 0; i < size; ++i) {
-    q.integrate_column(mu_at(i), alphas, CountingIntegrand{&count}, std::span(out));
+    q.integrate_column(mu_at(i, size), alphas, CountingIntegrand{&count}, std::span(out));
   }
   return count;
 }
 
+/// The true-error reference: a rule beyond the finest level (more nodes in s and theta, every G2
+/// layer graded), whose own error on the DFG table is at the rounding level.
+QuadratureOrder reference_order() {
+  QuadratureOrder o = quadrature_levels()[Level::finest].order;
+  o.n_s += 4;
+  o.n_phi += 8;
+  o.layer_threshold = 0;
+  return o;
+}
+
+/// The reference table of a size, computed once per size.
+const DfgTable& reference(int size) {
+  static std::map<int, DfgTable> tables;
+  auto [it, inserted] = tables.try_emplace(size, size, std::vector<Estimate<2>>(size));
+  if (inserted) integrate_table(HalfVectorQuadrature(reference_order()), alphas(size), it->second, 2);
+  return it->second;
+}
+
+/// Max stated estimate, max true error, and the smallest ratio estimate / true error of any
+/// texel and channel (>= 1: every texel's estimate bounds its error).
+struct Accuracy {
+  double estimate = 0, error = 0, worst_ratio = HUGE_VAL;
+};
+Accuracy accuracy(const DfgTable& table, const DfgTable& ref) {
+  Accuracy a;
+  for (size_t i = 0; i < table.size(); ++i) {
+    for (size_t j = 0; j < table[i].size(); ++j) {
+      for (int c = 0; c < 2; ++c) {
+        const double stated = table[i][j].error[c];
+        const double truth = std::abs(table[i][j].value[c] - ref[i][j].value[c]);
+        a.estimate = std::max(a.estimate, stated);
+        a.error = std::max(a.error, truth);
+        if (truth > 0) a.worst_ratio = std::min(a.worst_ratio, stated / truth);
+      }
+    }
+  }
+  return a;
+}
+
 void dfg_table(benchmark::State& state) {
-  const QuadratureLevel& level = quadrature_levels()[all_levels[state.range(0)]];
+  const Level l = all_levels[state.range(0)];
   const int threads = static_cast<int>(state.range(1));
-  state.SetLabel(name(all_levels[state.range(0)]));
-  const HalfVectorQuadrature q(level.order);
-  const std::vector<double> a = alphas();
+  const int size = static_cast<int>(state.range(2));
+  state.SetLabel(name(l));
+  const HalfVectorQuadrature q(quadrature_levels()[l].order);
+  const std::vector<double> a = alphas(size);
   DfgTable table(size, std::vector<Estimate<2>>(size));
   for (auto _ : state) {
     integrate_table(q, a, table, threads);
     benchmark::DoNotOptimize(table.data());
     benchmark::ClobberMemory();
   }
-  double estimate = 0;
-  for (const auto& c : table) {
-    for (const Estimate<2>& e : c) estimate = std::max({estimate, e.error[0], e.error[1]});
-  }
   const double nodes = static_cast<double>(evaluations(q, a));
-  state.counters["max_estimate"] = estimate;
-  state.counters["nodes_per_texel"] = nodes / (size * size);
-  // Seconds of wall time per node evaluation (on 2 threads, both threads' nodes).
+  state.counters["nodes_per_texel"] = nodes / (double(size) * size);
+  // Seconds of wall time per texel and per node evaluation (on 2 threads, both threads' work).
+  state.counters["time_per_texel"] =
+      benchmark::Counter(double(size) * size,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["time_per_node"] = benchmark::Counter(
       nodes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  if (size <= 128) {  // the reference of a larger table would cost minutes
+    const Accuracy acc = accuracy(table, reference(size));
+    state.counters["max_estimate"] = acc.estimate;
+    state.counters["max_true_error"] = acc.error;
+    state.counters["estimate_over_error"] = acc.estimate / acc.error;
+    state.counters["worst_texel_ratio"] = acc.worst_ratio;
+  }
 }
 
 void ladder(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) {
-    for (int l = 0; l < static_cast<int>(level_count); ++l) b->Args({l, threads});
+    for (int l = 0; l < static_cast<int>(level_count); ++l) b->Args({l, threads, 128});
   }
-  b->ArgNames({"level", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+  b->ArgNames({"level", "threads", "size"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 BENCHMARK(dfg_table)->Apply(ladder);
+// The large table: per texel as fast as the 128 x 128 one at the same level.
+BENCHMARK(dfg_table)
+    ->Args({static_cast<int>(production_level), 1, 1024})
+    ->ArgNames({"level", "threads", "size"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 

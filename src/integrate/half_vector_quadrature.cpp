@@ -14,12 +14,44 @@ namespace brdfbake {
 
 namespace {
 
+/// Legendre polynomial P_k at x in [-1, 1] (three-term recurrence; P_{-1} = 0).
+double legendre(int k, double x) {
+  if (k < 0) return 0;
+  double p0 = 1, p1 = x;
+  if (k == 0) return p0;
+  for (int j = 1; j < k; ++j) {
+    const double p2 = ((2 * j + 1) * x * p1 - j * p0) / (j + 1);
+    p0 = p1;
+    p1 = p2;
+  }
+  return p1;
+}
+
+/// Appends node i of a rule with weight `w` (in ds) and its null-rule weights.
+template <class Table>
+void add_weights(const Rule1D& rule, int i, double w, Table& t) {
+  const int n = rule.size();
+  const double x = 2 * rule.x[i] - 1;
+  t.w.push_back(w);
+  t.null1.push_back(w * legendre(n - 1, x));
+  t.null2.push_back(w * legendre(n - 2, x));
+}
+
+/// The null rules' measure of the Legendre coefficients a_{n-1}, a_{n-2} becomes an error estimate
+/// of the n-point Gauss-Legendre rule, whose error is set by a_{2n}, as if the coefficients fell
+/// geometrically like rho^-k (Bernstein ellipse of parameter rho): error ~ rho^-(n + 1) |null|.
+/// rho = 5 bounds every texel of the DFG and E tables at n = 7, 8, 10 (measured rates 5.4 to 7;
+/// a panel W = 0.9 wide, the profile's poles pi/2 away, gives rho = 7.1). At fewer nodes the
+/// coefficients are not yet falling at that rate (the rule in 1 / u of the grazing column, at
+/// mu = 0, misses by up to 5x with rho = 5): rho = 3 there.
+double null_rho(int n) { return n >= 7 ? 5.0 : 3.0; }
+
 /// Appends a Gauss-Legendre panel [d0, d1] in delta (weights in ds = d delta).
 template <class Table>
 void add_panel(double d0, double d1, const Rule1D& rule, Table& t) {
   for (int i = 0; i < rule.size(); ++i) {
     const double delta = d0 + (d1 - d0) * rule.x[i];
-    t.w.push_back((d1 - d0) * rule.w[i]);
+    add_weights(rule, i, (d1 - d0) * rule.w[i], t);
     t.e.push_back(std::exp(-delta));
     t.m.push_back(-std::expm1(-delta));
   }
@@ -31,7 +63,7 @@ void add_panel(double d0, double d1, const Rule1D& rule, Table& t) {
 template <class Table>
 void add_rule_in_y(double e_1, bool top, const Rule1D& rule, Table& t) {
   for (int i = 0; i < rule.size(); ++i) {
-    t.w.push_back(rule.w[i] / rule.x[i]);
+    add_weights(rule, i, rule.w[i] / rule.x[i], t);
     t.e.push_back(top ? e_1 / rule.x[i] : e_1 * rule.x[i]);
     t.m.push_back(top ? 0.0 : 1 - e_1 * rule.x[i]);
   }
@@ -40,7 +72,7 @@ void add_rule_in_y(double e_1, bool top, const Rule1D& rule, Table& t) {
 /// A phi node before the s range is fixed: weight (times 2 for the symmetry), sin(theta_v)
 /// cos(phi), mu u_max(phi) and u_max(phi).
 struct PhiPoint {
-  double weight, sin_cos, m_u, u_max;
+  double weight, coarse, sin_cos, m_u, u_max;
 };
 
 /// Beyond this distance of the nearest singularity (for GGX; in proportion to the strip for other
@@ -55,14 +87,21 @@ constexpr double max_distance = 1.5;
 /// theta / 2, in either order) keep sin(phi) = sqrt((1 - x)(1 + x)) free of cancellation; at
 /// theta = 0, pi dphi / dtheta = sqrt(A cosh(A) / T). At T = 0 (mu = 1) theta = phi. The
 /// singularities lie at Im(theta) = asinh(strip / A) for a profile analytic in |Im s| < strip.
-std::vector<PhiPoint> theta_rule(double mu, double sin_v, int n_phi, double strip) {
+/// M is even, so that every other node forms the trapezoid rule of M / 2 steps (nested: its sum
+/// is free). Returns the modelled ratio of the errors of the rules of M and M / 2 steps,
+/// exp(-M d) (Trefethen & Weideman 2014, sec. 3: the error of M steps falls like exp(-2 M d)),
+/// with d the distance of the singularity; where the distance is capped, the integrand's own
+/// features set the rate, measured at no less than 0.75 times the cap on the DFG and E tables
+/// (channel B at mu ~ 0.8 is the slowest).
+double theta_rule(double mu, double sin_v, int n_phi, double strip, std::vector<PhiPoint>& points) {
   const double T = sin_v / mu, A = std::asinh(T);
   const double ratio = T > 0 ? A / T : 1.0;
   auto sinh_over_T = [&](double y) { return T > 0 ? std::sinh(A * y) / T : y; };
   const double cap = max_distance * strip / (pi / 2);
   const double distance = A > 0 ? std::asinh(strip / A) : cap;
-  const int M = static_cast<int>(std::ceil(n_phi / std::min(distance, cap)));
-  std::vector<PhiPoint> points;
+  const double d = std::min(distance, cap);
+  const int M = 2 * static_cast<int>(std::ceil(n_phi / (2 * d)));
+  points.clear();
   for (int k = 0; k <= M; ++k) {
     const double theta = k * pi / M, c = std::cos(theta);
     const double s2 = std::sin(theta / 2), c2 = std::cos(theta / 2);
@@ -74,41 +113,56 @@ std::vector<PhiPoint> theta_rule(double mu, double sin_v, int n_phi, double stri
     }
     const double weight = (k == 0 || k == M ? 0.5 : 1.0) * (pi / M) * dphi;
     const double e = std::exp(A * c);
-    points.push_back({2 * weight, mu * std::sinh(A * c), mu * e, e});
+    const double coarse = k % 2 == 0 ? 2 * weight : 0;
+    points.push_back({2 * weight, 2 * coarse, mu * std::sinh(A * c), mu * e, e});
   }
-  return points;
+  return std::exp(-M * (distance < cap ? d : 0.75 * cap));
 }
 
 /// mu = 0: only phi < pi/2 is visible, where u_max is infinite. n.l <= cos(phi) vanishes at pi/2
 /// for every theta_h, so a masking term in n.l (G1(l) of separable masking) switches on over
 /// cos(phi) ~ alpha: Gauss-Legendre panels graded towards pi/2 down to 1e-9, whatever the rows'
 /// alphas (a texel's rule must not depend on the others), and at most pi/8 wide (Beckmann's
-/// Lambda is not analytic at l = n, at phi = 0 here).
-std::vector<PhiPoint> grazing_rule(const Rule1D& rule) {
-  const Rule1D phi = composite(rule, graded_panels(0, pi / 2, pi / 2, 1e-9, pi / 8));
-  std::vector<PhiPoint> points;
-  for (int i = 0; i < phi.size(); ++i) {
-    const double c = std::cos(phi.x[i]);
-    points.push_back({2 * phi.w[i], c, 2 * c, HUGE_VAL});
+/// Lambda is not analytic at l = n, at phi = 0 here). The check rule, of lower order on the same
+/// panels, does not nest: its nodes join with value weight 0 (one column of a table).
+void grazing_rule(const Rule1D& value, const Rule1D& check, std::vector<PhiPoint>& points) {
+  points.clear();
+  const std::vector<Panel> panels = graded_panels(0, pi / 2, pi / 2, 1e-9, pi / 8);
+  for (int r = 0; r < 2; ++r) {
+    const Rule1D phi = composite(r == 0 ? value : check, panels);
+    for (int i = 0; i < phi.size(); ++i) {
+      const double c = std::cos(phi.x[i]), w = 2 * phi.w[i];
+      points.push_back({r == 0 ? w : 0, r == 0 ? 0 : w, c, 2 * c, HUGE_VAL});
+    }
   }
-  return points;
 }
 
 /// The geometry of the nodes [begin, end) at one phi node, computed in double and stored in Real
 /// (restrict: the loop vectorises).
 template <class Real>
-inline void fill_nodes(double mu, const auto& p, const double* __restrict tw,
-                       const double* __restrict te, const double* __restrict tm, int begin,
-                       int end, Real* __restrict w, Real* __restrict u2, Real* __restrict nl,
-                       Real* __restrict vh_over_nh, Real* __restrict vh) {
-  const double weight = p.weight, sin_cos = p.sin_cos, m_u = p.m_u, inv_u_max = p.inv_u_max,
+inline void fill_nodes(double mu, const auto& p, const auto& t, int begin, int end, auto& nodes) {
+  const double* __restrict tw = t.w.data();
+  const double* __restrict tn1 = t.null1.data();
+  const double* __restrict tn2 = t.null2.data();
+  const double* __restrict te = t.e.data();
+  const double* __restrict tm = t.m.data();
+  Real* __restrict w = nodes.w.data();
+  Real* __restrict null1 = nodes.null1.data();
+  Real* __restrict null2 = nodes.null2.data();
+  Real* __restrict u2 = nodes.u2.data();
+  Real* __restrict nl = nodes.nl.data();
+  Real* __restrict vh_over_nh = nodes.vh_over_nh.data();
+  Real* __restrict vh = nodes.vh.data();
+  const double sin_cos = p.sin_cos, m_u = p.m_u, inv_u_max = p.inv_u_max,
                u_top = p.u_top, omb_top = p.omb_top;
   for (int i = begin; i < end; ++i) {
     const double u = u_top * te[i];
+    w[i] = static_cast<Real>(tw[i]);
+    null1[i] = static_cast<Real>(tn1[i]);
+    null2[i] = static_cast<Real>(tn2[i]);
     const double omb = omb_top + (1 - omb_top) * tm[i];  // 1 - u / u_max
     const double cos2 = 1 / (1 + u * u);
     const double vn = sin_cos * u + mu;
-    w[i] = static_cast<Real>(weight * tw[i]);
     u2[i] = static_cast<Real>(u * u);
     nl[i] = static_cast<Real>(cos2 * (m_u * omb) * (u + inv_u_max));
     vh_over_nh[i] = static_cast<Real>(vn);
@@ -124,28 +178,29 @@ template <class Real>
 inline void fill_stretches(double mu, const auto& p, const auto& t, int levels, int panels,
                            int tops, int max_levels, int pad, auto& nodes) {
   const int size = static_cast<int>(t.w.size());
-  for (auto* v : {&nodes.w, &nodes.u2, &nodes.nl, &nodes.vh_over_nh, &nodes.vh}) v->resize(size);
+  for (auto* v : {&nodes.w, &nodes.null1, &nodes.null2, &nodes.u2, &nodes.nl, &nodes.vh_over_nh, &nodes.vh}) {
+    if (static_cast<int>(v->size()) < size) v->resize(size);  // kept across columns
+  }
   const int begin[4] = {t.first, t.run + (max_levels - levels) * t.n, t.bottom, t.top};
   const int count[4] = {(levels + 1) * t.n, (levels + panels) * t.n, (panels + 1) * t.n,
                         tops * t.n};
   for (int r = 0; r < 4; ++r) {
     if (count[r] == 0) continue;
-    fill_nodes<Real>(mu, p, t.w.data(), t.e.data(), t.m.data(), begin[r],
-                     std::min(begin[r] + count[r] + pad, size), nodes.w.data(), nodes.u2.data(),
-                     nodes.nl.data(), nodes.vh_over_nh.data(), nodes.vh.data());
+    fill_nodes<Real>(mu, p, t, begin[r], std::min(begin[r] + count[r] + pad, size), nodes);
   }
 }
 
 }  // namespace
 
 HalfVectorQuadrature::HalfVectorQuadrature(QuadratureOrder order) : order_(order) {
-  if (!(order.panel_width > 0) ||
-      std::min({order.n_s_high, order.n_s_low, order.n_phi_high, order.n_phi_low,
-                order.n_grazing_high, order.n_grazing_low}) < 1) {
-    throw std::invalid_argument("HalfVectorQuadrature: orders must be >= 1, panel width > 0");
+  if (!(order.panel_width > 0) || order.n_s < 3 ||
+      std::min({order.n_phi, order.n_grazing, order.n_grazing_check}) < 1) {
+    throw std::invalid_argument(
+        "HalfVectorQuadrature: orders must be >= 1 (>= 3 in s), panel width > 0");
   }
+  null_factor_ = std::pow(null_rho(order.n_s), -(order.n_s + 1));
   for (int d = 1; d <= max_divisor; ++d) s_rules_[d - 1] = s_rules(order.panel_width / d, order);
-  grazing_rule_ = {gauss_legendre(order.n_grazing_high), gauss_legendre(order.n_grazing_low)};
+  grazing_rule_ = {gauss_legendre(order.n_grazing), gauss_legendre(order.n_grazing_check)};
 }
 
 HalfVectorQuadrature::SRules HalfVectorQuadrature::s_rules(double W, const QuadratureOrder& order) {
@@ -153,44 +208,43 @@ HalfVectorQuadrature::SRules HalfVectorQuadrature::s_rules(double W, const Quadr
   s.width = W;
   // Enough W-wide panels to go from u = e^{s_cap} down to s = -1 at alpha = 1e-11.
   s.max_panels = static_cast<int>(std::ceil((38.0 + 26.0 + 1.0) / W)) + 1;
-  const int n_s[2] = {order.n_s_high, order.n_s_low};
-  for (int o = 0; o < 2; ++o) {
-    const Rule1D rule = gauss_legendre(n_s[o]);
-    NodeTable& t = s.table[o];
-    t.n = rule.size();
-    t.first = 0;
-    for (int L = 0; L <= max_levels; ++L) add_panel(0, std::ldexp(W, -L), rule, t);
-    t.run = static_cast<int>(t.w.size());
-    for (int k = max_levels - 1; k >= 0; --k) {
-      add_panel(std::ldexp(W, -k - 1), std::ldexp(W, -k), rule, t);
-    }
-    for (int k = 0; k < s.max_panels; ++k) add_panel(W * (k + 1), W * (k + 2), rule, t);
-    t.bottom = static_cast<int>(t.w.size());
-    for (int K = 0; K <= s.max_panels; ++K) add_rule_in_y(std::exp(-W * (K + 1)), false, rule, t);
-    t.top = static_cast<int>(t.w.size());
-    for (int K = 0; K <= s.max_panels; ++K) add_rule_in_y(std::exp(-W * (K + 1)), true, rule, t);
-    for (int l = 0; l < max_lanes; ++l) {
-      t.w.push_back(0);
-      t.e.push_back(t.e.back());
-      t.m.push_back(t.m.back());
-    }
+  const Rule1D rule = gauss_legendre(order.n_s);
+  NodeTable& t = s.table;
+  t.n = rule.size();
+  t.first = 0;
+  for (int L = 0; L <= max_levels; ++L) add_panel(0, std::ldexp(W, -L), rule, t);
+  t.run = static_cast<int>(t.w.size());
+  for (int k = max_levels - 1; k >= 0; --k) add_panel(std::ldexp(W, -k - 1), std::ldexp(W, -k), rule, t);
+  for (int k = 0; k < s.max_panels; ++k) add_panel(W * (k + 1), W * (k + 2), rule, t);
+  t.bottom = static_cast<int>(t.w.size());
+  for (int K = 0; K <= s.max_panels; ++K) add_rule_in_y(std::exp(-W * (K + 1)), false, rule, t);
+  t.top = static_cast<int>(t.w.size());
+  for (int K = 0; K <= s.max_panels; ++K) add_rule_in_y(std::exp(-W * (K + 1)), true, rule, t);
+  for (int l = 0; l < max_lanes; ++l) {
+    for (auto* v : {&t.w, &t.null1, &t.null2}) v->push_back(0);
+    t.e.push_back(t.e.back());
+    t.m.push_back(t.m.back());
   }
   return s;
 }
 
-std::vector<HalfVectorQuadrature::PhiNode> HalfVectorQuadrature::phi_nodes(double mu, int o,
-                                                                         double s_cap,
-                                                                         double phi_strip) const {
+double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip,
+                                       std::vector<PhiNode>& nodes) const {
   const double sin_v = std::sqrt(std::max(0.0, 1 - mu * mu));
   // Below mu = 1e-300 e^A would overflow; the view is then grazing to any precision.
-  const std::vector<PhiPoint> points =
-      mu > 1e-300 ? theta_rule(mu, sin_v, o == 0 ? order_.n_phi_high : order_.n_phi_low, phi_strip)
-                  : grazing_rule(grazing_rule_[o]);
+  thread_local std::vector<PhiPoint> points;
+  double ratio = 0;
+  if (mu > 1e-300) {
+    ratio = theta_rule(mu, sin_v, order_.n_phi, phi_strip, points);
+  } else {
+    grazing_rule(grazing_rule_[0], grazing_rule_[1], points);
+  }
   const double u_cap = std::exp(s_cap);
-  std::vector<PhiNode> nodes;
+  nodes.clear();
   for (const PhiPoint& q : points) {
     PhiNode p;
     p.weight = q.weight;
+    p.coarse = q.coarse;
     p.sin_cos = q.sin_cos;
     p.m_u = q.m_u;
     p.inv_u_max = 1 / q.u_max;
@@ -200,7 +254,7 @@ std::vector<HalfVectorQuadrature::PhiNode> HalfVectorQuadrature::phi_nodes(doubl
     p.open = q.u_max == HUGE_VAL;
     nodes.push_back(p);
   }
-  return nodes;
+  return ratio;
 }
 
 HalfVectorQuadrature::RowScale HalfVectorQuadrature::row_scale(double mu, double alpha,
@@ -236,14 +290,12 @@ bool HalfVectorQuadrature::float_safe(double mu, double alpha, double s_cap) {
 
 namespace {
 
-/// A rule of the ladder: orders of the value and the estimate in s and theta.
-constexpr QuadratureOrder ladder_order(int n_s_high, int n_s_low, int n_phi_high, int n_phi_low,
-                                       bool single_precision, double layer_threshold = 1e-11) {
+/// A rule of the ladder: orders in s and theta.
+constexpr QuadratureOrder ladder_order(int n_s, int n_phi, bool single_precision,
+                                       double layer_threshold = 1e-11) {
   QuadratureOrder o;
-  o.n_s_high = n_s_high;
-  o.n_s_low = n_s_low;
-  o.n_phi_high = n_phi_high;
-  o.n_phi_low = n_phi_low;
+  o.n_s = n_s;
+  o.n_phi = n_phi;
   o.layer_threshold = layer_threshold;
   o.single_precision = single_precision;
   return o;
@@ -252,25 +304,25 @@ constexpr QuadratureOrder ladder_order(int n_s_high, int n_s_low, int n_phi_high
 }  // namespace
 
 const PerLevel<QuadratureLevel>& quadrature_levels() {
-  // Measured on the 128 x 128 DFG table (max estimate; max true error against a high-order
-  // reference; time on 1 thread / wall time on 2 threads, 2-core AVX-512 Zen 5 machine under
-  // load from other builds: bench/quadrature_bench.cpp, where the unloaded default took 32 / 18).
-  // The float levels' estimates are floored by their rounding term, ~5e-7 where A ~ 1; their
-  // true error, ~1.4e-7, is float rounding. The levels' n_s_low, not n_phi, sets the estimate:
-  // 3, 4, 5 nodes give 2e-5, 1.3e-6 and 5.4e-7 (the floor).
+  // Measured on the 128 x 128 DFG table (max estimate; max true error against a rule beyond the
+  // finest level; time on 1 thread, bench/quadrature_bench.cpp, 2-core AVX-512 Zen 5 machine
+  // under load from other builds). Every texel's estimate bounds its true error at every level,
+  // on this table and on the 32 x 32 E table (tests/tables/estimate_test.cpp). The float
+  // levels' estimates are their rounding term, ~5e-7 where A ~ 1; their true error, ~1.2e-7,
+  // is float rounding.
   static const PerLevel<QuadratureLevel> levels{
-      // est 2.2e-5, err 1.4e-7; 18 ms / 11 ms
-      {ladder_order(5, 3, 10, 7, true), 2.2e-5},
-      // est 1.25e-6, err 1.4e-7; 20 ms / 13 ms
-      {ladder_order(6, 4, 10, 8, true), 1.25e-6},
-      // est 5.4e-7, err 1.4e-7; 20 ms / 13 ms
-      {ladder_order(6, 5, 10, 8, true), 5.4e-7},
-      // est 3.4e-8, err 1.3e-10; 33 ms / 21 ms
-      {ladder_order(7, 5, 12, 9, false), 3.4e-8},
-      // est 4.3e-10, err 6.5e-12 (the skipped G2 layers, within layer_threshold); 41 / 25 ms
-      {QuadratureOrder{}, 4.4e-10},
-      // est 1.5e-13, err 3e-15; 78 ms / 54 ms
-      {ladder_order(10, 8, 20, 16, false, 1e-15), 1.5e-13}};
+      // est 5.05e-7, err 9.0e-8
+      {ladder_order(6, 10, true), 5.1e-7},
+      // est 5.05e-7, err 1.1e-7
+      {ladder_order(6, 12, true), 5.1e-7},
+      // est 4.8e-7, err 1.3e-7
+      {ladder_order(7, 12, true), 4.8e-7},
+      // est 2.6e-10, err 1.3e-10
+      {ladder_order(7, 12, false), 2.6e-10},
+      // est 2.7e-11, err 6.6e-12 (the skipped G2 layers, within layer_threshold)
+      {QuadratureOrder{}, 2.7e-11},
+      // est 1.0e-14, err 1.4e-15 (rounding)
+      {ladder_order(10, 20, false, 1e-15), 1.0e-14}};
   return levels;
 }
 

@@ -37,11 +37,27 @@
 //   6. A profile analytic in a narrower strip (Beckmann: |Im s| < pi/4) gets narrower panels in s
 //      (width W / Profile::s_divisor) and more steps in theta (Profile::phi_strip).
 //
-// Every integral is computed with two rules, two Gauss-Legendre orders on the same panels in s and
-// two step counts in theta: the finer is the value, |fine - coarse| its error estimate (it
-// estimates the error of the coarse rule, and so bounds that of the fine one, which converges
-// faster). Each texel sums its nodes in a fixed order into `lanes` partial sums, so its bits do not
-// depend on the vector width, the thread count or which texels share a column.
+// The error estimate comes from the value rule's own nodes (one pass; a texel's nodes are
+// evaluated once):
+//   - in theta, the trapezoid rule of M steps nests the one of M / 2 (its even nodes, Trefethen &
+//     Weideman 2014, sec. 3), whose sum is free; |Q_M - Q_{M/2}| is the error of Q_{M/2}, and
+//     Q_M's is that times exp(-M d) for a singularity at distance d (the error of M steps falls
+//     like exp(-2 M d)). Where d is capped (mu -> 1) the integrand's own features set the rate,
+//     measured at no less than 0.75 of the cap.
+//   - in s, two null rules per panel, w P_{n-1} and w P_{n-2} on the n Gauss nodes (Berntsen &
+//     Espelid 1991), measure the Legendre coefficients a_{n-1}, a_{n-2}; for coefficients
+//     falling like rho^-k the Gauss error, set by a_{2n}, is rho^-(n + 1) times them: rho = 5,
+//     below every rate measured on the DFG and E tables (5.4 to 7).
+//   - the channels share the nodes: each channel's estimate is the largest quadrature error of
+//     the texel's channels (B, small where mu -> 1, converges no faster than A), plus the
+//     content of ungraded G2 layers and rounding.
+// Measured on the default tables at every level of the ladder (tests/tables/estimate_test.cpp),
+// every texel's estimate bounds its true error, and the table's largest estimate is within 10x
+// of its largest true error (E 32 x 32 at `fine`: 12.6x). The model holds at the ladder's
+// orders (n_s >= 7, n_phi >= 12 in double); at lower orders the check rule of M / 2 steps is not
+// yet converging at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes`
+// partial sums, so its bits do not depend on the vector width, the thread count or which texels
+// share a column.
 //
 // Speed against accuracy: quadrature_levels() lists rules from the cheapest to the most accurate.
 // The kernel is bound by the throughput of one square root and one division per node, which float
@@ -109,19 +125,19 @@ struct BeckmannProfile {
   static constexpr bool float_rows = false;
 };
 
-/// Panel layout and orders of the two rules: `high` gives the value, `low` the error estimate.
-/// Lower orders and coarser layouts give cheaper, less accurate rules; keep each low order well
-/// below its high order (adjacent Gauss-Legendre orders share most of their error, and the
-/// estimate falls short). The defaults reach an estimate below 5e-10 on the DFG table.
+/// Panel layout and orders of the rule. Lower orders and coarser layouts give cheaper, less
+/// accurate rules. The error estimate's model (header, "The error estimate") is validated for
+/// n_s >= 7 and n_phi >= 12 in double (at lower orders the check rule of n_phi / 2 steps is not
+/// yet converging at its asymptotic rate, and the estimate may fall short) and, in float, where
+/// rounding sets it. The defaults reach a true error of 7e-12 and an estimate of 3e-11 on the
+/// DFG table.
 struct QuadratureOrder {
-  int n_s_high = 8;  ///< Gauss-Legendre nodes per panel in s
+  int n_s = 8;  ///< Gauss-Legendre nodes per panel in s
   /// Trapezoid intervals on theta in [0, pi] per unit of 1 / Im(theta) of the nearest
   /// singularity: the error falls like exp(-2 n_phi).
-  int n_phi_high = 16;
-  int n_s_low = 6;
-  int n_phi_low = 12;
-  int n_grazing_high = 8;  ///< mu = 0 only: Gauss-Legendre nodes per graded phi panel
-  int n_grazing_low = 6;
+  int n_phi = 14;
+  int n_grazing = 8;  ///< mu = 0 only: Gauss-Legendre nodes per graded phi panel
+  int n_grazing_check = 6;  ///< mu = 0 only: the check rule's, on the same panels
   double panel_width = 0.9;  ///< W: width in s of the panels away from the edge
   double s_bottom = -1.0;    ///< the rule in u takes over below this s
   double layer_threshold = 1e-11;  ///< grade the G2 layer only if its content exceeds this
@@ -147,6 +163,10 @@ const PerLevel<QuadratureLevel>& quadrature_levels();
 
 /// The half-vector rule of a level, built once and shared by every table and thread.
 class HalfVectorQuadrature;
+namespace half_vector_detail {
+template <int N, int L>
+struct BlockSums;
+}
 const HalfVectorQuadrature& half_vector_rule(Level level);
 
 /// An integrand provides `static constexpr int channels`, a `Profile` type (GgxProfile or
@@ -181,6 +201,7 @@ class HalfVectorQuadrature {
   /// A phi node of the column: where the valid region ends and what it weighs.
   struct PhiNode {
     double weight;     ///< quadrature weight in phi, times 2 for the symmetry
+    double coarse;     ///< its weight in the check rule (half the steps; 0 if not a node of it)
     double sin_cos;    ///< sin(theta_v) cos(phi)
     double m_u;        ///< mu * u_max(phi), finite at mu = 0
     double inv_u_max;  ///< 1 / u_max(phi), 0 at mu = 0
@@ -189,7 +210,12 @@ class HalfVectorQuadrature {
     double ln_u_top;   ///< ln(u_top)
     bool open;         ///< u_max infinite (mu = 0): no edge, the integrand decays like 1 / u
   };
-  std::vector<PhiNode> phi_nodes(double mu, int o, double s_cap, double phi_strip) const;
+  /// The phi nodes at mu, into `nodes` (its storage reused), with their weights in the value
+  /// rule and in the embedded check rules. Returns the modelled convergence factor of the value
+  /// rule against its check rule, error(value) / error(check) = exp(-M d) for the trapezoid rule
+  /// of M steps and strip distance d; 0 where the rules do not nest (mu = 0: the check rule is
+  /// a second Gauss-Legendre rule, whose difference estimates its own error, and is not scaled).
+  double phi_nodes(double mu, double s_cap, double phi_strip, std::vector<PhiNode>& nodes) const;
 
   /// Node offsets below the top, shared by every column: u = u_top * e, 1 - u / u_max =
   /// omb_top + (1 - omb_top) * m, with e = exp(-delta), m = -expm1(-delta) (or, in the rule in u
@@ -202,16 +228,20 @@ class HalfVectorQuadrature {
   ///   top[K], K = 0 .. max_panels: where u_max is infinite, the rule in 1 / u on
   ///   [u_top exp(-(K + 1) W), infinity) (m unused);
   ///   `max_lanes` weight-0 copies of the last node.
+  /// Besides the Gauss-Legendre weights w, each node holds its weights in two null rules of its
+  /// panel, null1 = w P_{n-1} and null2 = w P_{n-2} (Legendre polynomials on the panel): they
+  /// integrate polynomials of degree n - 3 and n - 4 exactly to 0 and measure the Legendre
+  /// coefficients a_{n-1}, a_{n-2} of the integrand on the panel (Berntsen & Espelid 1991).
   struct NodeTable {
-    std::vector<double> w, e, m;
+    std::vector<double> w, null1, null2, e, m;
     int n = 0;
     int first = 0, run = 0, bottom = 0, top = 0;
   };
-  /// The tables of both orders for one panel width W.
+  /// The table of one panel width W.
   struct SRules {
     double width = 0;
     int max_panels = 0;
-    std::array<NodeTable, 2> table;
+    NodeTable table;
   };
   static SRules s_rules(double width, const QuadratureOrder& order);
   /// The nodes' geometry at one phi node in the kernel's arithmetic (structure of arrays, same
@@ -219,7 +249,7 @@ class HalfVectorQuadrature {
   /// nodes past what any texel uses, so that a block's last lanes always read finite values.
   template <class Real>
   struct NodeArrays {
-    std::vector<Real> w, u2, nl, vh_over_nh, vh;
+    std::vector<Real> w, null1, null2, u2, nl, vh_over_nh, vh;
   };
   void build_nodes(double mu, const PhiNode& p, const NodeTable& t, int levels, int panels,
                    int tops, NodeArrays<double>& nodes) const;
@@ -246,12 +276,41 @@ class HalfVectorQuadrature {
   /// Whether texel (mu, alpha) may use the float kernel: every node's t^2 below 2^60, so that
   /// (1 + t^2)^2 stays finite in float.
   static bool float_safe(double mu, double alpha, double s_cap);
+  /// One texel's sums over the phi nodes: the value rule, the check rule of half the steps in
+  /// theta, the two null rules in s (|.| per phi node), the skipped layers.
+  template <int N>
+  struct TexelSums {
+    std::array<double, N> value{}, coarse{}, null1{}, null2{};
+    double skipped = 0;
+  };
+  /// integrate_rows' working arrays, one set per thread and instantiation (thread_local), kept
+  /// from column to column: a column allocates nothing once the first has sized them (a 1024^2
+  /// table otherwise spends a third of its time in page faults on freshly allocated arrays).
+  template <class Real, class Row, int N>
+  struct RowsScratch {
+    std::vector<Row> row;
+    std::vector<Real> inv_a2;
+    std::vector<RowScale> scale;
+    std::vector<TexelSums<N>> sums;
+    std::vector<Layout> lay;
+    std::vector<PhiNode> phi;
+    NodeArrays<Real> nodes;
+  };
+  /// Adds one phi node's partial sums of a texel to its sums.
+  template <int N, int L>
+  static void add_phi_node(const PhiNode& p, const half_vector_detail::BlockSums<N, L>& acc,
+                           TexelSums<N>& sums);
+  /// A texel's value and error estimate from its sums.
+  template <class Real, int N>
+  Estimate<N> texel_estimate(const TexelSums<N>& sums, double theta_ratio) const;
   /// integrate_column with the integrand evaluated in Real.
   template <class Real, class Integrand, int N>
   void integrate_rows(double mu, std::span<const double> alphas, const Integrand& integrand,
                       std::span<Estimate<N>> out) const;
 
   QuadratureOrder order_;
+  /// rho^-(n + 1) for the n-point rule in s (header, "The error estimate").
+  double null_factor_ = 0;
   std::array<SRules, max_divisor> s_rules_;  ///< widths W, W / 2, ...
   std::array<Rule1D, 2> grazing_rule_;
   static constexpr int max_levels = 40;
@@ -311,27 +370,41 @@ auto row_in(const Integrand& f, double mu, double alpha) {
   }
 }
 
-/// Adds w * f over the block of L nodes from `b` to a texel's partial sums, lane l into
-/// acc[.][l]; with `partial`, only the first `live` nodes count (the others, valid nodes past the
-/// texel's end, get weight 0). Plain loads and a fixed-size lane loop: the compiler maps the lanes
-/// onto whatever vectors the target has, with the same IEEE operations in every lane.
+/// A texel's partial sums at one phi node: the value rule and the two null rules in s.
+template <int N, int L>
+struct BlockSums {
+  HalfVectorQuadrature::Lanes<N, L> value{}, null1{}, null2{};
+};
+
+/// Adds w * f (and null1 * f, null2 * f) over the block of L nodes from `b` to a texel's partial
+/// sums, lane l into lane l; with `partial`, only the first `live` nodes count (the others, valid
+/// nodes past the texel's end, get weight 0). Plain loads and a fixed-size lane loop: the
+/// compiler maps the lanes onto whatever vectors the target has, with the same IEEE operations in
+/// every lane.
 template <int N, int L, bool partial, class Real, class Row>
 inline void add_block(const auto& nodes, int b, int live, const Row& row, Real inv_a2,
-                      HalfVectorQuadrature::Lanes<N, L>& acc) {
+                      BlockSums<N, L>& acc) {
   for (int l = 0; l < L; ++l) {
     const Real u2 = nodes.u2[b + l];
-    const Real w = !partial || l < live ? nodes.w[b + l] : Real(0);
+    const bool on = !partial || l < live;
+    const Real w = on ? nodes.w[b + l] : Real(0);
+    const Real n1 = on ? nodes.null1[b + l] : Real(0);
+    const Real n2 = on ? nodes.null2[b + l] : Real(0);
     const std::array<Real, N> f = row(
         BasicHalfVectorNode<Real>{u2, nodes.nl[b + l], nodes.vh_over_nh[b + l], nodes.vh[b + l]},
         u2 * inv_a2);
-    for (int c = 0; c < N; ++c) acc[c][l] += double(w * f[c]);
+    for (int c = 0; c < N; ++c) {
+      acc.value[c][l] += double(w * f[c]);
+      acc.null1[c][l] += double(n1 * f[c]);
+      acc.null2[c][l] += double(n2 * f[c]);
+    }
   }
 }
 
-/// Adds w * f over the nodes [begin, end) to a texel's partial sums.
+/// Adds the nodes [begin, end) to a texel's partial sums.
 template <int N, int L, class Real, class Row>
 inline void accumulate(const auto& nodes, int begin, int end, const Row& row, Real inv_a2,
-                       HalfVectorQuadrature::Lanes<N, L>& acc) {
+                       BlockSums<N, L>& acc) {
   int b = begin;
   for (; b + L <= end; b += L) add_block<N, L, false>(nodes, b, L, row, inv_a2, acc);
   if (b < end) add_block<N, L, true>(nodes, b, end - b, row, inv_a2, acc);
@@ -355,9 +428,17 @@ void HalfVectorQuadrature::integrate_column(double mu, std::span<const double> a
                                             std::span<Estimate<N>> out) const {
   if constexpr (half_vector_detail::FloatRows<Integrand>) {
     if (order_.single_precision) {
-      // Each texel in float if it can be, in double otherwise: two groups of rows.
-      std::vector<double> group_alphas[2];
-      std::vector<int> group_rows[2];
+      // Each texel in float if it can be, in double otherwise: two groups of rows (their arrays
+      // kept per thread, as integrate_rows' are).
+      struct Groups {
+        std::vector<double> alphas[2];
+        std::vector<int> rows[2];
+        std::vector<Estimate<N>> out;
+      };
+      thread_local Groups groups;
+      auto& group_alphas = groups.alphas;
+      auto& group_rows = groups.rows;
+      for (int g = 0; g < 2; ++g) group_alphas[g].clear(), group_rows[g].clear();
       for (int j = 0; j < static_cast<int>(alphas.size()); ++j) {
         const int g = float_safe(mu, alphas[j], Integrand::Profile::s_cap) ? 0 : 1;
         group_alphas[g].push_back(alphas[j]);
@@ -365,7 +446,8 @@ void HalfVectorQuadrature::integrate_column(double mu, std::span<const double> a
       }
       for (int g = 0; g < 2; ++g) {
         if (group_rows[g].empty()) continue;
-        std::vector<Estimate<N>> group_out(group_rows[g].size());
+        std::vector<Estimate<N>>& group_out = groups.out;
+        group_out.assign(group_rows[g].size(), {});
         if (g == 0) {
           integrate_rows<float>(mu, group_alphas[g], integrand, std::span(group_out));
         } else {
@@ -390,64 +472,85 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
   using Row = decltype(half_vector_detail::row_in<Real>(integrand, mu, 1.0));
   using half_vector_detail::accumulate, half_vector_detail::lane_sum;
   const int rows = static_cast<int>(alphas.size());
-  std::vector<Row> row;
-  std::vector<Real> inv_a2(rows);
-  std::vector<RowScale> scale;
+  thread_local RowsScratch<Real, Row, N> scratch;
+  auto& [row, inv_a2, scale, sums, lay, phi, nodes] = scratch;
+  row.clear();
+  scale.clear();
+  inv_a2.resize(rows);
   for (int j = 0; j < rows; ++j) {
     row.push_back(half_vector_detail::row_in<Real>(integrand, mu, alphas[j]));
     inv_a2[j] = static_cast<Real>(1 / (alphas[j] * alphas[j]));
     scale.push_back(row_scale(mu, alphas[j], s));
   }
-  std::vector<Lanes<N, L>> acc[2];
-  std::vector<double> skipped(rows, 0.0);
-  std::vector<Layout> lay(rows);
-  NodeArrays<Real> nodes;
-  for (int o = 0; o < 2; ++o) {
-    acc[o].assign(rows, {});
-    const NodeTable& t = s.table[o];
-    for (const PhiNode& p : phi_nodes(mu, o, Profile::s_cap, Profile::phi_strip)) {
-      int most_levels = 0, most_panels = 0, most_tops = 0;
-      for (int j = 0; j < rows; ++j) {
-        lay[j] = layout<Profile>(mu, scale[j], p, s);
-        most_levels = std::max(most_levels, lay[j].levels);
-        most_panels = std::max(most_panels, lay[j].panels);
-        most_tops = std::max(most_tops, lay[j].top + 1);
-        if (o == 0) skipped[j] += p.weight * lay[j].skipped;
-      }
-      build_nodes(mu, p, t, most_levels, most_panels, most_tops, nodes);
-      // Each texel on its own: its panel at the edge (or top rule), its stretch of the run, its
-      // bottom rule.
-      for (int j = 0; j < rows; ++j) {
-        const int lev = lay[j].levels, P = lay[j].panels, K = lay[j].top;
-        const int head = K >= 0 ? t.top + K * t.n : t.first + lev * t.n;
-        const int tail = t.bottom + P * t.n;
-        const int run = t.run + (K >= 0 ? max_levels + K : max_levels - lev) * t.n;
-        accumulate<N, L>(nodes, head, head + t.n, row[j], inv_a2[j], acc[o][j]);
-        accumulate<N, L>(nodes, run, t.run + (max_levels + P) * t.n, row[j], inv_a2[j],
-                         acc[o][j]);
-        accumulate<N, L>(nodes, tail, tail + t.n, row[j], inv_a2[j], acc[o][j]);
-      }
+  sums.assign(rows, {});
+  lay.resize(rows);
+  const NodeTable& t = s.table;
+  const double theta_ratio = phi_nodes(mu, Profile::s_cap, Profile::phi_strip, phi);
+  for (const PhiNode& p : phi) {
+    int most_levels = 0, most_panels = 0, most_tops = 0;
+    for (int j = 0; j < rows; ++j) {
+      lay[j] = layout<Profile>(mu, scale[j], p, s);
+      most_levels = std::max(most_levels, lay[j].levels);
+      most_panels = std::max(most_panels, lay[j].panels);
+      most_tops = std::max(most_tops, lay[j].top + 1);
+      sums[j].skipped += p.weight * lay[j].skipped;
+    }
+    build_nodes(mu, p, t, most_levels, most_panels, most_tops, nodes);
+    // Each texel on its own: its panel at the edge (or top rule), its stretch of the run, its
+    // bottom rule.
+    for (int j = 0; j < rows; ++j) {
+      const int lev = lay[j].levels, P = lay[j].panels, K = lay[j].top;
+      const int head = K >= 0 ? t.top + K * t.n : t.first + lev * t.n;
+      const int tail = t.bottom + P * t.n;
+      const int run = t.run + (K >= 0 ? max_levels + K : max_levels - lev) * t.n;
+      half_vector_detail::BlockSums<N, L> acc;
+      accumulate<N, L>(nodes, head, head + t.n, row[j], inv_a2[j], acc);
+      accumulate<N, L>(nodes, run, t.run + (max_levels + P) * t.n, row[j], inv_a2[j], acc);
+      accumulate<N, L>(nodes, tail, tail + t.n, row[j], inv_a2[j], acc);
+      add_phi_node(p, acc, sums[j]);
     }
   }
-  // Error: the two rules' difference, what an ungraded layer may hold, and rounding: in double
-  // 64 ulp of the value; in float, where the rounding of the texel's constants biases every node
-  // alike, 8 ulp of the largest channel (measured: within 3.2 ulp of the double kernel's value
-  // on the DFG and E tables; a small channel, such as B at mu = 1, shares the error of the
-  // integrand, not its own size).
-  for (int j = 0; j < rows; ++j) {
-    std::array<double, N> v;
-    double largest = 0;
-    for (int c = 0; c < N; ++c) {
-      v[c] = lane_sum<0, L>(acc[0][j][c]);
-      largest = std::max(largest, std::abs(v[c]));
-    }
-    for (int c = 0; c < N; ++c) {
-      const double rounding =
-          std::is_same_v<Real, float> ? 8 * 0x1p-24 * largest : 64 * 0x1p-53 * std::abs(v[c]);
-      out[j].value[c] = v[c];
-      out[j].error[c] = std::abs(v[c] - lane_sum<0, L>(acc[1][j][c])) + skipped[j] + rounding;
-    }
+  for (int j = 0; j < rows; ++j) out[j] = texel_estimate<Real>(sums[j], theta_ratio);
+}
+
+template <int N, int L>
+void HalfVectorQuadrature::add_phi_node(const PhiNode& p,
+                                        const half_vector_detail::BlockSums<N, L>& acc,
+                                        TexelSums<N>& sums) {
+  using half_vector_detail::lane_sum;
+  for (int c = 0; c < N; ++c) {
+    const double v = lane_sum<0, L>(acc.value[c]);
+    sums.value[c] += p.weight * v;
+    sums.coarse[c] += p.coarse * v;
+    sums.null1[c] += p.weight * std::abs(lane_sum<0, L>(acc.null1[c]));
+    sums.null2[c] += p.weight * std::abs(lane_sum<0, L>(acc.null2[c]));
   }
+}
+
+template <class Real, int N>
+Estimate<N> HalfVectorQuadrature::texel_estimate(const TexelSums<N>& t, double theta_ratio) const {
+  // The quadrature error of the texel (header, "The error estimate"): the largest over its
+  // channels, which share the nodes (a small channel, such as B at mu -> 1, converges no faster
+  // than the integrand it is part of, whatever its own size).
+  double quadrature = 0, largest = 0;
+  for (int c = 0; c < N; ++c) {
+    const double check = std::abs(t.value[c] - t.coarse[c]);
+    const double theta = theta_ratio > 0 ? check * theta_ratio : check;
+    const double s = null_factor_ * std::max(t.null1[c], t.null2[c]);
+    quadrature = std::max(quadrature, theta + s);
+    largest = std::max(largest, std::abs(t.value[c]));
+  }
+  // Rounding: in double 64 ulp of the value; in float, where the rounding of the texel's
+  // constants biases every node alike, 8 ulp of the largest channel (measured: within 3.2 ulp
+  // of the double kernel's value on the DFG and E tables).
+  Estimate<N> e;
+  for (int c = 0; c < N; ++c) {
+    const double rounding =
+        std::is_same_v<Real, float> ? 8 * 0x1p-24 * largest : 64 * 0x1p-53 * std::abs(t.value[c]);
+    e.value[c] = t.value[c];
+    e.error[c] = quadrature + t.skipped + rounding;
+  }
+  return e;
 }
 
 }  // namespace brdfbake

@@ -7,11 +7,11 @@ std::string method_description(Level level) {
   const QuadratureOrder& o = half_vector_rule(level).order();
   return "deterministic quadrature over the half vector in double precision: Gauss-Legendre "
          "panels in s = ln(tan(theta_h) / alpha) ending at the n.l = 0 edge and graded towards it, "
-         "times a trapezoid rule in phi_h after T cos(phi) = sinh(asinh(T) cos(theta)); value at " +
-         std::to_string(o.n_s_high) + " nodes per panel and " + std::to_string(o.n_phi_high) +
-         " steps per unit strip, error estimate = |value - the same panels at " +
-         std::to_string(o.n_s_low) + " nodes and " + std::to_string(o.n_phi_low) +
-         " steps| + bounds for skipped layers + rounding (level " + name(level) + ")";
+         "times a trapezoid rule in phi_h after T cos(phi) = sinh(asinh(T) cos(theta)); " +
+         std::to_string(o.n_s) + " nodes per panel and " + std::to_string(o.n_phi) +
+         " steps per unit strip, error estimate from the same nodes = |value - the trapezoid rule "
+         "of half the steps| x its modelled convergence ratio + the panels' null rules x " +
+         std::string(o.n_s >= 7 ? "5" : "3") + "^-" + std::to_string(o.n_s + 1) + " + bounds for skipped layers + rounding (level " + name(level) + ")";
 }
 
 std::string monte_carlo_description(const McSettings& mc) {

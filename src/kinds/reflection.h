@@ -227,7 +227,8 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void integrate_column(
     const HalfVectorQuadrature& rule, const Integrand& integrand, Table& t, int i, double mu,
     const std::vector<double>& alphas, const std::vector<int>& rows) {
   constexpr int N = Integrand::channels;
-  std::vector<Estimate<N>> out(alphas.size());
+  thread_local std::vector<Estimate<N>> out;  // kept per thread: no allocation per column
+  out.resize(alphas.size());
   rule.integrate_column(mu, alphas, integrand, std::span(out));
   for (size_t k = 0; k < rows.size(); ++k) {
     for (int c = 0; c < N; ++c) {

@@ -72,7 +72,9 @@ void add_rule_in_y(double e_1, bool top, const Rule1D& rule, Table& t) {
 /// A phi node before the s range is fixed: weight (times 2 for the symmetry), sin(theta_v)
 /// cos(phi), mu u_max(phi) and u_max(phi).
 struct PhiPoint {
-  double weight, coarse, sin_cos, m_u, u_max;
+  double weight;
+  int half;
+  double sin_cos, m_u, u_max;
 };
 
 /// Beyond this distance of the nearest singularity (for GGX; in proportion to the strip for other
@@ -113,8 +115,7 @@ double theta_rule(double mu, double sin_v, int n_phi, double strip, std::vector<
     }
     const double weight = (k == 0 || k == M ? 0.5 : 1.0) * (pi / M) * dphi;
     const double e = std::exp(A * c);
-    const double coarse = k % 2 == 0 ? 2 * weight : 0;
-    points.push_back({2 * weight, 2 * coarse, mu * std::sinh(A * c), mu * e, e});
+    points.push_back({2 * weight, k % 2, mu * std::sinh(A * c), mu * e, e});
   }
   return std::exp(-M * (distance < cap ? d : 0.75 * cap));
 }
@@ -124,7 +125,7 @@ double theta_rule(double mu, double sin_v, int n_phi, double strip, std::vector<
 /// cos(phi) ~ alpha: Gauss-Legendre panels graded towards pi/2 down to 1e-9, whatever the rows'
 /// alphas (a texel's rule must not depend on the others), and at most pi/8 wide (Beckmann's
 /// Lambda is not analytic at l = n, at phi = 0 here). The check rule, of lower order on the same
-/// panels, does not nest: its nodes join with value weight 0 (one column of a table).
+/// panels, does not nest: its nodes join as the second partial sum (one column of a table).
 void grazing_rule(const Rule1D& value, const Rule1D& check, std::vector<PhiPoint>& points) {
   points.clear();
   const std::vector<Panel> panels = graded_panels(0, pi / 2, pi / 2, 1e-9, pi / 8);
@@ -132,7 +133,7 @@ void grazing_rule(const Rule1D& value, const Rule1D& check, std::vector<PhiPoint
     const Rule1D phi = composite(r == 0 ? value : check, panels);
     for (int i = 0; i < phi.size(); ++i) {
       const double c = std::cos(phi.x[i]), w = 2 * phi.w[i];
-      points.push_back({r == 0 ? w : 0, r == 0 ? 0 : w, c, 2 * c, HUGE_VAL});
+      points.push_back({w, r, c, 2 * c, HUGE_VAL});
     }
   }
 }
@@ -153,13 +154,13 @@ inline void fill_nodes(double mu, const auto& p, const auto& t, int begin, int e
   Real* __restrict nl = nodes.nl.data();
   Real* __restrict vh_over_nh = nodes.vh_over_nh.data();
   Real* __restrict vh = nodes.vh.data();
-  const double sin_cos = p.sin_cos, m_u = p.m_u, inv_u_max = p.inv_u_max,
+  const double weight = p.weight, sin_cos = p.sin_cos, m_u = p.m_u, inv_u_max = p.inv_u_max,
                u_top = p.u_top, omb_top = p.omb_top;
   for (int i = begin; i < end; ++i) {
     const double u = u_top * te[i];
-    w[i] = static_cast<Real>(tw[i]);
-    null1[i] = static_cast<Real>(tn1[i]);
-    null2[i] = static_cast<Real>(tn2[i]);
+    w[i] = static_cast<Real>(weight * tw[i]);
+    null1[i] = static_cast<Real>(weight * tn1[i]);
+    null2[i] = static_cast<Real>(weight * tn2[i]);
     const double omb = omb_top + (1 - omb_top) * tm[i];  // 1 - u / u_max
     const double cos2 = 1 / (1 + u * u);
     const double vn = sin_cos * u + mu;
@@ -244,7 +245,7 @@ double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip
   for (const PhiPoint& q : points) {
     PhiNode p;
     p.weight = q.weight;
-    p.coarse = q.coarse;
+    p.half = q.half;
     p.sin_cos = q.sin_cos;
     p.m_u = q.m_u;
     p.inv_u_max = 1 / q.u_max;

@@ -47,7 +47,9 @@
 //   - in s, two null rules per panel, w P_{n-1} and w P_{n-2} on the n Gauss nodes (Berntsen &
 //     Espelid 1991), measure the Legendre coefficients a_{n-1}, a_{n-2}; for coefficients
 //     falling like rho^-k the Gauss error, set by a_{2n}, is rho^-(n + 1) times them: rho = 5,
-//     below every rate measured on the DFG and E tables (5.4 to 7).
+//     below every rate measured on the DFG and E tables (5.4 to 7; rho = 3 below 7 nodes).
+//     They run at the check rule's phi nodes only (half the cost), |.| taken per phi node so
+//     that phi nodes do not cancel, weighted x2.
 //   - the channels share the nodes: each channel's estimate is the largest quadrature error of
 //     the texel's channels (B, small where mu -> 1, converges no faster than A), plus the
 //     content of ungraded G2 layers and rounding.
@@ -166,6 +168,8 @@ class HalfVectorQuadrature;
 namespace half_vector_detail {
 template <int N, int L>
 struct BlockSums;
+template <int N, int L>
+struct NullSums;
 }
 const HalfVectorQuadrature& half_vector_rule(Level level);
 
@@ -201,7 +205,9 @@ class HalfVectorQuadrature {
   /// A phi node of the column: where the valid region ends and what it weighs.
   struct PhiNode {
     double weight;     ///< quadrature weight in phi, times 2 for the symmetry
-    double coarse;     ///< its weight in the check rule (half the steps; 0 if not a node of it)
+    /// Which of the texel's two partial sums its nodes go to: 0 for the nodes of the check rule
+    /// (every other step), 1 for the others; at mu = 0, 0 for the value rule, 1 for the check rule.
+    int half;
     double sin_cos;    ///< sin(theta_v) cos(phi)
     double m_u;        ///< mu * u_max(phi), finite at mu = 0
     double inv_u_max;  ///< 1 / u_max(phi), 0 at mu = 0
@@ -276,13 +282,6 @@ class HalfVectorQuadrature {
   /// Whether texel (mu, alpha) may use the float kernel: every node's t^2 below 2^60, so that
   /// (1 + t^2)^2 stays finite in float.
   static bool float_safe(double mu, double alpha, double s_cap);
-  /// One texel's sums over the phi nodes: the value rule, the check rule of half the steps in
-  /// theta, the two null rules in s (|.| per phi node), the skipped layers.
-  template <int N>
-  struct TexelSums {
-    std::array<double, N> value{}, coarse{}, null1{}, null2{};
-    double skipped = 0;
-  };
   /// integrate_rows' working arrays, one set per thread and instantiation (thread_local), kept
   /// from column to column: a column allocates nothing once the first has sized them (a 1024^2
   /// table otherwise spends a third of its time in page faults on freshly allocated arrays).
@@ -291,18 +290,20 @@ class HalfVectorQuadrature {
     std::vector<Row> row;
     std::vector<Real> inv_a2;
     std::vector<RowScale> scale;
-    std::vector<TexelSums<N>> sums;
+    std::vector<half_vector_detail::BlockSums<N, lanes<Real>>> acc;
+    std::vector<double> skipped;
     std::vector<Layout> lay;
     std::vector<PhiNode> phi;
     NodeArrays<Real> nodes;
   };
-  /// Adds one phi node's partial sums of a texel to its sums.
+  /// Adds |null rule| at one phi node to a texel's sums (no cancellation between phi nodes).
   template <int N, int L>
-  static void add_phi_node(const PhiNode& p, const half_vector_detail::BlockSums<N, L>& acc,
-                           TexelSums<N>& sums);
-  /// A texel's value and error estimate from its sums.
-  template <class Real, int N>
-  Estimate<N> texel_estimate(const TexelSums<N>& sums, double theta_ratio) const;
+  static void add_null_rules(const half_vector_detail::NullSums<N, L>& null,
+                             half_vector_detail::BlockSums<N, L>& sums);
+  /// A texel's value and error estimate from its partial sums.
+  template <class Real, int N, int L>
+  Estimate<N> texel_estimate(const half_vector_detail::BlockSums<N, L>& acc, double skipped,
+                             double theta_ratio) const;
   /// integrate_column with the integrand evaluated in Real.
   template <class Real, class Integrand, int N>
   void integrate_rows(double mu, std::span<const double> alphas, const Integrand& integrand,
@@ -370,44 +371,65 @@ auto row_in(const Integrand& f, double mu, double alpha) {
   }
 }
 
-/// A texel's partial sums at one phi node: the value rule and the two null rules in s.
+/// The two null rules in s at one phi node.
 template <int N, int L>
-struct BlockSums {
-  HalfVectorQuadrature::Lanes<N, L> value{}, null1{}, null2{};
+struct NullSums {
+  HalfVectorQuadrature::Lanes<N, L> null1{}, null2{};
 };
 
-/// Adds w * f (and null1 * f, null2 * f) over the block of L nodes from `b` to a texel's partial
-/// sums, lane l into lane l; with `partial`, only the first `live` nodes count (the others, valid
-/// nodes past the texel's end, get weight 0). Plain loads and a fixed-size lane loop: the
-/// compiler maps the lanes onto whatever vectors the target has, with the same IEEE operations in
-/// every lane.
-template <int N, int L, bool partial, class Real, class Row>
+/// A texel's partial sums: the nodes of the check rule in theta and the others (value[0],
+/// value[1]), and the sum over the check rule's phi nodes of |null rule| at each.
+template <int N, int L>
+struct BlockSums {
+  std::array<HalfVectorQuadrature::Lanes<N, L>, 2> value{};
+  std::array<double, N> null1{}, null2{};
+};
+
+/// Adds w * f over the block of L nodes from `b` to a texel's partial sums value[half] (lane l
+/// into lane l) and, with `null`, null1 * f and null2 * f to the null rules'; with `partial`,
+/// only the first `live` nodes count (the others, valid nodes past the texel's end, get weight
+/// 0). Plain loads and a fixed-size lane loop: the compiler maps the lanes onto whatever vectors
+/// the target has, with the same IEEE operations in every lane.
+template <int N, int L, bool partial, bool null, class Real, class Row>
 inline void add_block(const auto& nodes, int b, int live, const Row& row, Real inv_a2,
-                      BlockSums<N, L>& acc) {
+                      HalfVectorQuadrature::Lanes<N, L>& value, NullSums<N, L>& acc) {
   for (int l = 0; l < L; ++l) {
     const Real u2 = nodes.u2[b + l];
+    // Loads first, then the select: the loads are valid past `live` (padding), and a select of
+    // loaded values vectorises where a conditional load does not.
     const bool on = !partial || l < live;
-    const Real w = on ? nodes.w[b + l] : Real(0);
-    const Real n1 = on ? nodes.null1[b + l] : Real(0);
-    const Real n2 = on ? nodes.null2[b + l] : Real(0);
+    const Real w_l = nodes.w[b + l];
+    const Real w = on ? w_l : Real(0);
     const std::array<Real, N> f = row(
         BasicHalfVectorNode<Real>{u2, nodes.nl[b + l], nodes.vh_over_nh[b + l], nodes.vh[b + l]},
         u2 * inv_a2);
-    for (int c = 0; c < N; ++c) {
-      acc.value[c][l] += double(w * f[c]);
-      acc.null1[c][l] += double(n1 * f[c]);
-      acc.null2[c][l] += double(n2 * f[c]);
+    for (int c = 0; c < N; ++c) value[c][l] += double(w * f[c]);
+    if constexpr (null) {
+      const Real n1_l = nodes.null1[b + l], n2_l = nodes.null2[b + l];
+      const Real n1 = on ? n1_l : Real(0);
+      const Real n2 = on ? n2_l : Real(0);
+      for (int c = 0; c < N; ++c) {
+        acc.null1[c][l] += double(n1 * f[c]);
+        acc.null2[c][l] += double(n2 * f[c]);
+      }
     }
   }
 }
 
-/// Adds the nodes [begin, end) to a texel's partial sums.
+/// Adds the nodes [begin, end) at a phi node of partial sum `half` to a texel's partial sums
+/// (and, at half 0, to the phi node's null rules).
 template <int N, int L, class Real, class Row>
-inline void accumulate(const auto& nodes, int begin, int end, const Row& row, Real inv_a2,
-                       BlockSums<N, L>& acc) {
+inline void accumulate(const auto& nodes, int begin, int end, int half, const Row& row,
+                       Real inv_a2, BlockSums<N, L>& sums, NullSums<N, L>& acc) {
+  auto& value = sums.value[half];
   int b = begin;
-  for (; b + L <= end; b += L) add_block<N, L, false>(nodes, b, L, row, inv_a2, acc);
-  if (b < end) add_block<N, L, true>(nodes, b, end - b, row, inv_a2, acc);
+  if (half == 0) {
+    for (; b + L <= end; b += L) add_block<N, L, false, true>(nodes, b, L, row, inv_a2, value, acc);
+    if (b < end) add_block<N, L, true, true>(nodes, b, end - b, row, inv_a2, value, acc);
+  } else {
+    for (; b + L <= end; b += L) add_block<N, L, false, false>(nodes, b, L, row, inv_a2, value, acc);
+    if (b < end) add_block<N, L, true, false>(nodes, b, end - b, row, inv_a2, value, acc);
+  }
 }
 
 /// The sum of a[begin, begin + n), n a power of 2, pairwise in a fixed order.
@@ -470,10 +492,10 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
   constexpr int L = lanes<Real>;
   const SRules& s = s_rules_[Profile::s_divisor - 1];
   using Row = decltype(half_vector_detail::row_in<Real>(integrand, mu, 1.0));
-  using half_vector_detail::accumulate, half_vector_detail::lane_sum;
+  using half_vector_detail::accumulate;
   const int rows = static_cast<int>(alphas.size());
   thread_local RowsScratch<Real, Row, N> scratch;
-  auto& [row, inv_a2, scale, sums, lay, phi, nodes] = scratch;
+  auto& [row, inv_a2, scale, acc, skipped, lay, phi, nodes] = scratch;
   row.clear();
   scale.clear();
   inv_a2.resize(rows);
@@ -482,7 +504,8 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
     inv_a2[j] = static_cast<Real>(1 / (alphas[j] * alphas[j]));
     scale.push_back(row_scale(mu, alphas[j], s));
   }
-  sums.assign(rows, {});
+  acc.assign(rows, {});
+  skipped.assign(rows, 0.0);
   lay.resize(rows);
   const NodeTable& t = s.table;
   const double theta_ratio = phi_nodes(mu, Profile::s_cap, Profile::phi_strip, phi);
@@ -493,7 +516,7 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
       most_levels = std::max(most_levels, lay[j].levels);
       most_panels = std::max(most_panels, lay[j].panels);
       most_tops = std::max(most_tops, lay[j].top + 1);
-      sums[j].skipped += p.weight * lay[j].skipped;
+      if (theta_ratio > 0 || p.half == 0) skipped[j] += p.weight * lay[j].skipped;
     }
     build_nodes(mu, p, t, most_levels, most_panels, most_tops, nodes);
     // Each texel on its own: its panel at the edge (or top rule), its stretch of the run, its
@@ -503,42 +526,53 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
       const int head = K >= 0 ? t.top + K * t.n : t.first + lev * t.n;
       const int tail = t.bottom + P * t.n;
       const int run = t.run + (K >= 0 ? max_levels + K : max_levels - lev) * t.n;
-      half_vector_detail::BlockSums<N, L> acc;
-      accumulate<N, L>(nodes, head, head + t.n, row[j], inv_a2[j], acc);
-      accumulate<N, L>(nodes, run, t.run + (max_levels + P) * t.n, row[j], inv_a2[j], acc);
-      accumulate<N, L>(nodes, tail, tail + t.n, row[j], inv_a2[j], acc);
-      add_phi_node(p, acc, sums[j]);
+      half_vector_detail::NullSums<N, L> null;
+      accumulate<N, L>(nodes, head, head + t.n, p.half, row[j], inv_a2[j], acc[j], null);
+      accumulate<N, L>(nodes, run, t.run + (max_levels + P) * t.n, p.half, row[j], inv_a2[j],
+                       acc[j], null);
+      accumulate<N, L>(nodes, tail, tail + t.n, p.half, row[j], inv_a2[j], acc[j], null);
+      if (p.half == 0) add_null_rules(null, acc[j]);
     }
   }
-  for (int j = 0; j < rows; ++j) out[j] = texel_estimate<Real>(sums[j], theta_ratio);
+  for (int j = 0; j < rows; ++j) out[j] = texel_estimate<Real>(acc[j], skipped[j], theta_ratio);
 }
 
 template <int N, int L>
-void HalfVectorQuadrature::add_phi_node(const PhiNode& p,
-                                        const half_vector_detail::BlockSums<N, L>& acc,
-                                        TexelSums<N>& sums) {
+void HalfVectorQuadrature::add_null_rules(const half_vector_detail::NullSums<N, L>& null,
+                                          half_vector_detail::BlockSums<N, L>& sums) {
   using half_vector_detail::lane_sum;
   for (int c = 0; c < N; ++c) {
-    const double v = lane_sum<0, L>(acc.value[c]);
-    sums.value[c] += p.weight * v;
-    sums.coarse[c] += p.coarse * v;
-    sums.null1[c] += p.weight * std::abs(lane_sum<0, L>(acc.null1[c]));
-    sums.null2[c] += p.weight * std::abs(lane_sum<0, L>(acc.null2[c]));
+    sums.null1[c] += std::abs(lane_sum<0, L>(null.null1[c]));
+    sums.null2[c] += std::abs(lane_sum<0, L>(null.null2[c]));
   }
 }
 
-template <class Real, int N>
-Estimate<N> HalfVectorQuadrature::texel_estimate(const TexelSums<N>& t, double theta_ratio) const {
+template <class Real, int N, int L>
+Estimate<N> HalfVectorQuadrature::texel_estimate(const half_vector_detail::BlockSums<N, L>& acc,
+                                                 double skipped, double theta_ratio) const {
+  using half_vector_detail::lane_sum;
+  // The value and the check rule's: where the rules nest (mu > 0), the check rule is the even
+  // nodes at twice the weight, the value all of them; at mu = 0 they are apart. The null rules
+  // run over the check rule's nodes only (half the cost; twice the weight).
+  const bool nested = theta_ratio > 0;
+  std::array<double, N> value, check, null1, null2;
+  for (int c = 0; c < N; ++c) {
+    const double even = lane_sum<0, L>(acc.value[0][c]), odd = lane_sum<0, L>(acc.value[1][c]);
+    value[c] = nested ? even + odd : even;
+    check[c] = nested ? 2 * even : odd;
+    null1[c] = (nested ? 2 : 1) * acc.null1[c];
+    null2[c] = (nested ? 2 : 1) * acc.null2[c];
+  }
   // The quadrature error of the texel (header, "The error estimate"): the largest over its
   // channels, which share the nodes (a small channel, such as B at mu -> 1, converges no faster
   // than the integrand it is part of, whatever its own size).
   double quadrature = 0, largest = 0;
   for (int c = 0; c < N; ++c) {
-    const double check = std::abs(t.value[c] - t.coarse[c]);
-    const double theta = theta_ratio > 0 ? check * theta_ratio : check;
-    const double s = null_factor_ * std::max(t.null1[c], t.null2[c]);
+    const double difference = std::abs(value[c] - check[c]);
+    const double theta = nested ? difference * theta_ratio : difference;
+    const double s = null_factor_ * std::max(null1[c], null2[c]);
     quadrature = std::max(quadrature, theta + s);
-    largest = std::max(largest, std::abs(t.value[c]));
+    largest = std::max(largest, std::abs(value[c]));
   }
   // Rounding: in double 64 ulp of the value; in float, where the rounding of the texel's
   // constants biases every node alike, 8 ulp of the largest channel (measured: within 3.2 ulp
@@ -546,9 +580,9 @@ Estimate<N> HalfVectorQuadrature::texel_estimate(const TexelSums<N>& t, double t
   Estimate<N> e;
   for (int c = 0; c < N; ++c) {
     const double rounding =
-        std::is_same_v<Real, float> ? 8 * 0x1p-24 * largest : 64 * 0x1p-53 * std::abs(t.value[c]);
-    e.value[c] = t.value[c];
-    e.error[c] = quadrature + t.skipped + rounding;
+        std::is_same_v<Real, float> ? 8 * 0x1p-24 * largest : 64 * 0x1p-53 * std::abs(value[c]);
+    e.value[c] = value[c];
+    e.error[c] = quadrature + skipped + rounding;
   }
   return e;
 }

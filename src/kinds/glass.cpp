@@ -507,11 +507,10 @@ Attributes model_attributes(const Job& job) {
 
 constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
 
-/// Glass estimates run ~100x the DFG's at the same level (16^3 Cycles table: 3e-8 at
-/// production), so that auto does not bake the cheaper rungs only to discard them.
-PerLevel<double> expected_error() {
-  return per_level([](Level l) { return 100 * dfg_expected_error()[l]; });
-}
+/// Glass estimates run ~100x the DFG's two-rule estimates at the same level (16^3 Cycles table:
+/// 3e-8 at production), so that auto does not bake the cheaper rungs only to discard them. The
+/// DFG's own estimate is embedded and sharper since issue 15; glass keeps its two-rule figures.
+PerLevel<double> expected_error() { return {2.2e-3, 1.25e-4, 5.4e-5, 3.4e-6, 4.4e-8, 1.5e-11}; }
 
 }  // namespace
 

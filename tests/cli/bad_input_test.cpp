@@ -153,7 +153,7 @@ std::vector<Case> cases() {
        "bad.toml: cannot read the recipe file: 80004 bytes, more than the 65536 it may hold"},
       {"arrays nested 40 deep", "x = " + nested("[", 40) + nested("]", 40) + "\n", bake, Class::recipe, "nest more than 32"},
       {"unreachable tolerance", dfg + "size = [8, 8]\ntolerance = 1e-300\n", bake, Class::recipe,
-       "key 'tolerance' in table 't' is 1e-300, below 1.5e-13"},
+       "key 'tolerance' in table 't' is 1e-300, below 1e-14"},
       {"unreachable tolerance for glass", table + "kind = \"glass\"\nsize = [4, 4, 4]\ntolerance = 1e-12\n", bake, Class::recipe,
        "is 1e-12, below 1.5e-11, which the finest quadrature level (finest) reaches for kind glass"},
       {"recipe from /dev/zero", "", "bake /dev/zero -q -o {out}", Class::input,

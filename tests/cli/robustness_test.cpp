@@ -267,11 +267,11 @@ TEST_F(Robustness, AnUnreachableToleranceIsRefusedLikeAnUnreachableLookupToleran
   // Before: tolerance = 1e-300 baked at the finest level, warned, and exited 0.
   std::ofstream(dir() / "tiny.toml") << "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [8, 8]\ntolerance = 1e-300\n";
   const Outcome o = run_limited("exec " + binary() + " bake " + at("tiny.toml") + " -q -o " + at("tiny_out"), 30);
-  expect_one_line_exit_2(o, "tiny.toml:5: key 'tolerance' in table 't' is 1e-300, below 1.5e-13, which the finest quadrature "
+  expect_one_line_exit_2(o, "tiny.toml:5: key 'tolerance' in table 't' is 1e-300, below 1e-14, which the finest quadrature "
                             "level (finest) reaches for kind dfg: no bake would meet it");
   EXPECT_FALSE(fs::exists(dir() / "tiny_out"));
   // At the floor it bakes.
-  std::ofstream(dir() / "floor.toml") << "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [8, 8]\ntolerance = 1.5e-13\n";
+  std::ofstream(dir() / "floor.toml") << "[[table]]\nname = \"t\"\nkind = \"dfg\"\nsize = [8, 8]\ntolerance = 1e-14\n";
   EXPECT_EQ(run_limited("exec " + binary() + " bake " + at("floor.toml") + " -q -o " + at("floor_out"), 60).code, 0);
 }
 

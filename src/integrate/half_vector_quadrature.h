@@ -417,13 +417,15 @@ inline void add_block(const auto& nodes, int b, int live, const Row& row, Real i
 }
 
 /// Adds the nodes [begin, end) at a phi node of partial sum `half` to a texel's partial sums
-/// (and, at half 0, to the phi node's null rules).
+/// (and, at half 0 in double, to the phi node's null rules).
 template <int N, int L, class Real, class Row>
 inline void accumulate(const auto& nodes, int begin, int end, int half, const Row& row,
                        Real inv_a2, BlockSums<N, L>& sums, NullSums<N, L>& acc) {
   auto& value = sums.value[half];
   int b = begin;
-  if (half == 0) {
+  // The float kernel's estimate is its rounding term, ~10x the null rules' share there: it skips
+  // them (texels that fall back to double keep them).
+  if (half == 0 && !std::is_same_v<Real, float>) {
     for (; b + L <= end; b += L) add_block<N, L, false, true>(nodes, b, L, row, inv_a2, value, acc);
     if (b < end) add_block<N, L, true, true>(nodes, b, end - b, row, inv_a2, value, acc);
   } else {

@@ -7,7 +7,9 @@
 //   kernel_bench_b g1 ggx|beckmann SIZE [REPS]
 //   kernel_bench_b sheen gltf-fit|ashikhmin|smith SIZE [REPS] [finest]
 // With `finest`, the sheen reference is the finest level's table (for sizes whose tanh-sinh
-// reference takes too long); the finest level's own line then shows 0.
+// reference takes too long); the finest level's own line then shows 0. Environment: BENCH_LEVEL
+// runs one level only; BENCH_REF_FILE caches the finest table's values; BENCH_SHOW=1 lists the
+// texels whose estimate is below their true error, BENCH_SHOW=2 with sheen's tanh-sinh there too.
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -34,6 +36,22 @@ struct Accuracy {
   double worst = 0;   ///< the largest true error / estimate
 };
 
+SheenVisibility shown_visibility = SheenVisibility::gltf_fit;  ///< the bench's, for show_unbounded
+
+/// One texel whose estimate is below its true error: where it is, and, for sheen, the tanh-sinh
+/// reference next to the one compared with (which is the finest level's with `finest`).
+void show_unbounded(const Table& t, size_t k, double value, double reference, double estimate) {
+  const int i = static_cast<int>(k % t.width()), j = static_cast<int>(k / t.width());
+  const double mu = t.axes[0].parameter_at(i), p = t.axes[1].parameter_at(j);
+  std::printf("  unbounded texel (%d, %d) mu %.6g p %.6g: value %.17g ref %.17g est %.3g true/est %.3g", i, j, mu, p, value,
+              reference, estimate, std::abs(value - reference) / estimate);
+  if (t.kind == "sheen" && std::getenv("BENCH_SHOW")[0] == '2') {
+    const double ts = test::reference_E(shown_visibility, mu, p);
+    std::printf(" tanh-sinh %.17g: true/est %.3g", ts, std::abs(value - ts) / estimate);
+  }
+  std::printf("\n");
+}
+
 Accuracy accuracy(const Table& t, const std::vector<double>& reference, int channel) {
   Accuracy a;
   const int n = t.channel_count();
@@ -43,7 +61,7 @@ Accuracy accuracy(const Table& t, const std::vector<double>& reference, int chan
     a.true_error = std::max(a.true_error, truth), a.estimate = std::max(a.estimate, e);
     a.unbounded += truth > e;
     a.worst = std::max(a.worst, truth / e);
-    if (std::getenv("BENCH_SHOW") && truth > e) std::printf("  unbounded texel %zu: value %.17g ref %.17g est %.3g\n", k, t.values[k * n + channel], reference[k], e);
+    if (std::getenv("BENCH_SHOW") && truth > e) show_unbounded(t, k, t.values[k * n + channel], reference[k], e);
   }
   return a;
 }
@@ -76,6 +94,30 @@ std::vector<double> reference_of(const Job& s, const Table& t) {
   return ref;
 }
 
+/// The finest level's values, cached in the file BENCH_REF_FILE names, if set (bake and write it
+/// when it does not exist yet), for repeated runs at one level (BENCH_LEVEL).
+std::vector<double> finest_values(Job s) {
+  const char* file = std::getenv("BENCH_REF_FILE");
+  std::vector<double> ref;
+  if (file) {
+    if (FILE* f = std::fopen(file, "rb")) {
+      double x;
+      while (std::fread(&x, sizeof x, 1, f) == 1) ref.push_back(x);
+      std::fclose(f);
+      return ref;
+    }
+  }
+  s.quadrature_level = Level::finest;
+  const Table t = bake(s);
+  for (size_t k = 0; k < t.values.size(); k += t.channel_count()) ref.push_back(t.values[k]);
+  if (file) {
+    FILE* f = std::fopen(file, "wb");
+    std::fwrite(ref.data(), sizeof(double), ref.size(), f);
+    std::fclose(f);
+  }
+  return ref;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -84,19 +126,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string kind = argv[1], model = argv[2];
+  if (kind == "sheen-ref") {  // sheen-ref MODEL MU R: the tanh-sinh reference at one point
+    std::printf("%.17g\n", test::reference_E(job_of("sheen", model, 1).visibility, std::stod(argv[3]), std::stod(argv[4])));
+    return 0;
+  }
   const int size = std::stoi(argv[3]), reps = argc > 4 ? std::stoi(argv[4]) : 3;
   const bool finest_reference = argc > 5 && std::string(argv[5]) == "finest";
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   Job s = job_of(kind, model, size);
+  shown_visibility = s.visibility;
   std::vector<double> ref;
-  if (finest_reference) {
-    s.quadrature_level = Level::finest;
-    const Table t = bake(s);
-    for (size_t k = 0; k < t.values.size(); k += t.channel_count()) ref.push_back(t.values[k]);
-  }
+  if (finest_reference) ref = finest_values(s);
   std::printf("%s %s %dx%d, 1 thread\nlevel        ms/texel   max_true   max_est    est/true  unbounded  worst true/est\n", kind.c_str(),
               model.c_str(), size, size);
   for (const Level level : all_levels) {
+    if (std::getenv("BENCH_LEVEL") && name(level) != std::getenv("BENCH_LEVEL")) continue;
     s.quadrature_level = level;
     double best = INFINITY;
     Table t;

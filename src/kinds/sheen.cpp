@@ -17,16 +17,21 @@
 // W depends on mu_l only (and on mu through a constant), so Lambda is tabulated once per
 // roughness row at the mu_l nodes: the mu_l rule is the same for the whole row. It is
 // Gauss-Legendre on [0, 1/2] graded towards mu_l = 0 (the fit's x^c, Ashikhmin's layer at
-// mu_l ~ mu, D's horizon layer of width ~ sqrt(r)) and on [1/2, 1] graded towards 1 (the fit's
-// mirrored (1 - x)^c, D's (1 - mu_l)^(1/2r) at normal view); the fit's mirror at 1/2 is a panel
-// edge. phi: Gauss-Legendre on [0, pi] (x2), panels graded towards pi as deep as the node needs
-// (phi_level): there h swings towards the normal, where D = sin^(1/r) has a cone unless 1/(2r)
-// is an integer. The cone also makes P(mu_l) non-smooth at mu_l = mu, ~ |mu_l - mu|^(1/r + 1):
-// in those rows each texel replaces the panels next to mu by sub-panels halved towards it, with
-// Lambda interpolated on the panel's own nodes (panel_nodes). The clamp of gltf_fit puts a kink
-// in W where V = 1 (clamp_kinks): a texel splits the panels holding one there. Two orders on the
-// same panels give the value and the estimate; mu = 0 and r = 0 are closed forms. The phi sum
-// runs in fixed blocks of nodes, branch-free with fixed_math's exp and log1p, so it vectorises.
+// mu_l ~ mu, D's horizon layer of width ~ sqrt(r)) and on [1/2, 1] graded towards 1 down to
+// 2^-20 (the fit's mirrored (1 - x)^c, a branch point at 1 that a coarser last panel leaves both
+// orders erring alike, by ~ 5e-13 at r ~ 0.4; D's (1 - mu_l)^(1/2r) at normal view); the fit's
+// mirror at 1/2 is a panel edge. phi: Gauss-Legendre on [0, pi] (x2), panels graded towards pi
+// as deep as the node needs (phi_level): there h swings towards the normal, where D = sin^(1/r)
+// has a cone unless 1/(2r) is an integer. The cone also makes P(mu_l) non-smooth at mu_l = mu,
+// ~ |mu_l - mu|^(1/r + 1): in those rows each texel replaces the panels next to mu by sub-panels
+// halved towards it, with Lambda interpolated on the panel's own nodes (panel_nodes). The clamp
+// of gltf_fit puts a kink in W where V = 1 (clamp_kinks): a texel splits the panels holding one
+// there, and grades the piece of the first panel beyond it away from the fit's branch point at 0
+// (graded_from_origin). Two orders on the same panels give the value and the estimate: their
+// difference bounds the value's error only where both rules resolve every non-smooth point, which
+// is what the gradings above are sized for (each was found where the estimate fell below the
+// true error). mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
+// branch-free with fixed_math's exp and log1p, so it vectorises.
 
 #include <algorithm>
 #include <cmath>
@@ -97,10 +102,11 @@ int level_for_distance(double d) {
   return std::clamp(static_cast<int>(std::ceil(std::log2(pi / (2 * d + 1e-300)))), 0, max_phi_levels);
 }
 
-/// How many halvings a cone of order p needs: next to a singular part ~ |x|^p, a Gauss-Legendre
-/// panel of width w errs by ~ w^p relative to the panel's value, so reaching 2^-bits relative
-/// takes ~ bits / p halvings. A sharp cone (k = 1/r small) needs them all; for large k the cone
-/// is so flat that a few levels meet double precision and deeper grading only costs time.
+/// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a
+/// Gauss-Legendre panel of width w errs by ~ w^p relative to the panel's value, so reaching
+/// 2^-bits relative takes ~ bits / p halvings. A sharp cone (k = 1/r small) needs them all; for
+/// large k the cone is so flat that a few levels meet double precision and deeper grading only
+/// costs time.
 int cone_depth(int bits, double p) { return static_cast<int>(std::ceil(bits / p)); }
 
 /// The phi level a node needs: the nearer branch point, the cone's capped by cone_depth.
@@ -109,23 +115,26 @@ int phi_level(bool cone, double half_k, double a, double b, double z) {
   const int horizon = level_for_distance(2 * std::asinh(std::sqrt((a + z) / b)));
   if (!cone) return horizon;
   // The cone (d^2 + t^2)^(k/2) with t = pi - phi: like |t|^k once panels are wider than d, its
-  // integral's singular part ~ w^(k+1); 48 bits relative is below the rules' own rounding.
-  const int cone_level = std::min(level_for_distance(2 * std::asinh(std::sqrt(a / b))), cone_depth(48, 2 * half_k + 1));
+  // integral's singular part ~ w^(k+1); 48 bits relative is below the rules' own rounding. The
+  // phi panels start at width pi, not 1: two halvings more (log2 pi < 2). Without them the
+  // orders err alike at k ~ 25 (3.5e-11 at r = 0.04, twice the estimate).
+  const int cone_level = std::min(level_for_distance(2 * std::asinh(std::sqrt(a / b))), cone_depth(48, 2 * half_k + 1) + 2);
   return std::max(horizon, cone_level);
 }
 
 /// D = sin^k(theta_h) is not smooth where h passes the normal (l the mirror image of v) unless k
-/// is an even integer; for k >= 32 the singular part ~ rho^k is below double precision.
+/// is an even integer. The singular part ~ rho^k falls below double precision only for k >= 128:
+/// rows of k = 39-90 treated as smooth erred by up to 1e-11 with both orders alike (measured).
 bool cone_row(double r) {
   const double half_k = 0.5 / r;
-  return half_k < 16 && std::abs(half_k - std::round(half_k)) > 1e-12;
+  return half_k < 64 && std::abs(half_k - std::round(half_k)) > 1e-12;
 }
 
 /// The mu_l panels of a row: [0, 1/2] graded towards 0 down to `finest0`, [1/2, 1] towards 1
 /// down to 2^-8, none wider than 1/4.
 std::vector<Panel> mu_l_panels(double finest0) {
   std::vector<Panel> panels = graded_panels(0, 0.5, 0, finest0, 0.25);
-  for (const Panel& p : graded_panels(0.5, 1, 1, 0x1p-8, 0.25)) panels.push_back(p);
+  for (const Panel& p : graded_panels(0.5, 1, 1, 0x1p-20, 0.25)) panels.push_back(p);
   std::sort(panels.begin(), panels.end(), [](const Panel& a, const Panel& b) { return a.a < b.a; });
   return panels;
 }
@@ -203,6 +212,23 @@ std::vector<Panel> split_at(const std::vector<Panel>& panels, const std::vector<
   return out;
 }
 
+/// `panels` with each one that starts at a > 0 but reaches beyond 2a (the first mu_l panel, [0,
+/// finest0], once split at a kink of W) graded by ratio 2 away from a: W holds the fit's
+/// exp(a / (1 + b x^c)) with c ~ 0.2, a branch point at x = 0 that a Gauss-Legendre panel must
+/// not be wider than its distance from. Ungraded, both orders err alike there (by up to 1e-3 of
+/// the panel's part, ~ 3e-13 of E at r ~ 1/2), and their difference misses it.
+std::vector<Panel> graded_from_origin(const std::vector<Panel>& panels) {
+  std::vector<Panel> out;
+  for (const Panel& p : panels) {
+    if (p.a > 0 && p.b > 2 * p.a) {
+      for (const Panel& q : graded_panels(p.a, p.b, p.a, p.a, p.b - p.a)) out.push_back(q);
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 /// The nodes of order k that replace panel p for one texel: near the cone (cone_levels > 0),
 /// sub-panels halved that many times towards mu (or towards the panel's end nearest mu), where
 /// P(mu_l) ~ |mu_l - mu|^(1/r + 1); split at the kinks of W inside it (`kinks`, ascending).
@@ -218,7 +244,7 @@ std::vector<LightNode> panel_nodes(const Job& spec, const Row& row, int k, int p
   if (cone_levels > 0 && focus < panel.b) {
     for (const Panel& q : graded_panels(focus, panel.b, focus, std::ldexp(panel.b - focus, -cone_levels), h)) sub.push_back(q);
   }
-  const Rule1D rule = composite(gauss_legendre(row.n[k]), split_at(sub, kinks));
+  const Rule1D rule = composite(gauss_legendre(row.n[k]), graded_from_origin(split_at(sub, kinks)));
   const LightNode* own = &row.nodes[k][static_cast<size_t>(p) * row.n[k]];
   std::vector<double> mu_lambda(row.n[k]), mu_error(row.n[k]);
   for (int i = 0; i < row.n[k]; ++i) mu_lambda[i] = own[i].mu * own[i].lambda, mu_error[i] = own[i].mu * own[i].lambda_error;
@@ -308,7 +334,7 @@ struct TexelRules {
 /// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
 Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
   const double s = std::sqrt(sin2_of(v.mu));
-  double sum[2] = {0, 0}, lambda_part = 0;
+  double sum = 0, difference = 0, lambda_part = 0, part[2];
   // P(mu_l) ~ |mu_l - mu|^(k + 1) integrates to a singular part ~ w^(k + 2): the level's halvings
   // are sized for the sharpest cone (k = 1), flatter ones need proportionally fewer.
   const int cone_levels = std::min(rules.cone_levels, cone_depth(3 * rules.cone_levels, 2 * row.half_k + 2));
@@ -318,27 +344,34 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
     const double p = phi_integral(rules.phi[k][phi_level(row.cone, row.half_k, a, b, z)], a, b, z, row.half_k);
     if (p == 0) return;
     const double w = weight(spec.visibility, v, l);
-    sum[k] += l.weight * w * p;
+    part[k] += l.weight * w * p;
     if (k == 0) lambda_part += l.weight * 4 * v.mu * w * w * p * (l.lambda_error + v.lambda_error);
   };
   const std::vector<double> kinks = spec.visibility == SheenVisibility::gltf_fit ? clamp_kinks(row, v) : std::vector<double>{};
-  for (int k = 0; k < 2; ++k) {
-    for (int p = 0; p < static_cast<int>(row.panels.size()); ++p) {
-      const Panel& panel = row.panels[p];
-      const double half = (panel.b - panel.a) / 2;
-      const bool cone = row.cone && v.mu > panel.a - half && v.mu < panel.b + half;
-      const bool kinked = std::any_of(kinks.begin(), kinks.end(), [&](double x) { return x > panel.a && x < panel.b; });
+  // Panel by panel: the value, and the orders' difference summed as |difference| per panel, which
+  // does not cancel where the low order errs both ways (at r = 1/16, mu = 1/4 the 8- and 5-node
+  // sums agreed to 1e-9 while the 8-node one erred by 1e-8).
+  for (int p = 0; p < static_cast<int>(row.panels.size()); ++p) {
+    const Panel& panel = row.panels[p];
+    const double half = (panel.b - panel.a) / 2;
+    const bool cone = row.cone && v.mu > panel.a - half && v.mu < panel.b + half;
+    const bool kinked = std::any_of(kinks.begin(), kinks.end(), [&](double x) { return x > panel.a && x < panel.b; });
+    for (int k = 0; k < 2; ++k) {
+      part[k] = 0;
       if (cone || kinked) {
         for (const LightNode& l : panel_nodes(spec, row, k, p, v.mu, cone ? cone_levels : 0, kinks, rules.bary[k])) add(k, l);
       } else {
         for (int i = 0; i < row.n[k]; ++i) add(k, row.nodes[k][static_cast<size_t>(p) * row.n[k] + i]);
       }
     }
+    sum += part[0], difference += std::abs(part[0] - part[1]);
   }
   Estimate<1> e;
-  e.value[0] = row.norm * sum[0];
-  // Two orders, Lambda's own estimate carried through dW/dLambda, and rounding.
-  e.error[0] = row.norm * (std::abs(sum[0] - sum[1]) + lambda_part) + 64 * 0x1p-53 * e.value[0] + 1e-300;
+  e.value[0] = row.norm * sum;
+  // Two orders, Lambda's own estimate carried through dW/dLambda, rounding, and 2^-100 absolute:
+  // below that (rows of r < 0.004, whose narrow lobe meets no light direction at some views, E
+  // ~ 1e-36) the rules do not resolve E relatively, and no storage format does either.
+  e.error[0] = row.norm * (difference + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-100;
   return e;
 }
 

@@ -368,10 +368,10 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
   }
   Estimate<1> e;
   e.value[0] = row.norm * sum;
-  // Two orders, Lambda's own estimate carried through dW/dLambda, rounding, and 2^-100 absolute:
-  // below that (rows of r < 0.004, whose narrow lobe meets no light direction at some views, E
-  // ~ 1e-36) the rules do not resolve E relatively, and no storage format does either.
-  e.error[0] = row.norm * (difference + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-100;
+  // Two orders, Lambda's own estimate carried through dW/dLambda, rounding, and 2^-80 (8e-25)
+  // absolute: in rows of r < 0.004, whose narrow lobe meets few light directions at some views, E
+  // falls to 1e-24-1e-40, which the rules do not resolve relatively (draft erred by 2e-3 of it).
+  e.error[0] = row.norm * (difference + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-80;
   return e;
 }
 
@@ -515,7 +515,7 @@ extern const KindInfo sheen_kind{
     // gltf_fit and ashikhmin, at each level (bench/kernel_bench_b.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
-    .expected_error = {5.8e-5, 2.7e-6, 2.7e-6, 3.3e-8, 1.2e-9, 7.1e-12},
+    .expected_error = {1.1e-4, 4.2e-6, 4.2e-6, 8.0e-9, 5.4e-11, 4.8e-13},
 };
 
 }  // namespace brdfbake

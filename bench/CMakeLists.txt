@@ -7,8 +7,8 @@ target_link_libraries(quadrature_bench PRIVATE brdfbake_core benchmark::benchmar
 add_executable(monte_carlo_bench monte_carlo_bench.cpp)
 target_link_libraries(monte_carlo_bench PRIVATE brdfbake_core benchmark::benchmark)
 # Sheen and g1 per level: ms per texel, true error against the references, estimate (a plain program).
-add_executable(kernel_bench_b kernel_bench_b.cpp)
-target_link_libraries(kernel_bench_b PRIVATE brdfbake_core TBB::tbb)
+add_executable(sheen_g1_bench sheen_g1_bench.cpp)
+target_link_libraries(sheen_g1_bench PRIVATE brdfbake_core TBB::tbb)
 add_executable(glass_bench glass_bench.cpp)
 target_link_libraries(glass_bench PRIVATE brdfbake_core benchmark::benchmark)
 

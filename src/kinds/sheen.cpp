@@ -512,7 +512,7 @@ extern const KindInfo sheen_kind{
     .upper_bound = upper_bound,
     .model_attributes = model_attributes,
     // Max estimate over the presets' 128 x 128 tables (texel centres, perceptual roughness),
-    // gltf_fit and ashikhmin, at each level (bench/kernel_bench_b.cpp): its own ladder, not dfg's,
+    // gltf_fit and ashikhmin, at each level (bench/sheen_g1_bench.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
     .expected_error = {1.1e-4, 4.2e-6, 4.2e-6, 8.0e-9, 5.4e-11, 4.8e-13},

@@ -4,8 +4,8 @@
 // reference next to its max stated estimate. References: g1 GGX and Beckmann, the closed-form
 // Lambda (physics/microfacet.h); sheen, tanh-sinh over (mu_l, phi_l) from the vectors
 // (tests/support/sheen_reference.h). Not Google Benchmark: one line per level, for the report.
-//   kernel_bench_b g1 ggx|beckmann SIZE [REPS]
-//   kernel_bench_b sheen gltf-fit|ashikhmin|smith SIZE [REPS] [finest]
+//   sheen_g1_bench g1 ggx|beckmann SIZE [REPS]
+//   sheen_g1_bench sheen gltf-fit|ashikhmin|smith SIZE [REPS] [finest]
 // With `finest`, the sheen reference is the finest level's table (for sizes whose tanh-sinh
 // reference takes too long); the finest level's own line then shows 0. Environment: BENCH_LEVEL
 // runs one level only; BENCH_REF_FILE caches the finest table's values; BENCH_SHOW=1 lists the

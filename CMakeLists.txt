@@ -104,10 +104,7 @@ target_include_directories(brdfbake_core PUBLIC
 target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb
-  PRIVATE PkgConfig::OPENEXR PkgConfig::PNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-# toml++ in its header-only mode (its default; not the tomlplusplus::tomlplusplus target, which
-# links libtomlplusplus.so): one shared library fewer for every process to load.
-target_include_directories(brdfbake_core PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+  PRIVATE PkgConfig::OPENEXR PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h @ONLY)
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")

@@ -12,7 +12,7 @@ constexpr ModuleSpec spec{"libbrdfbake_ocio.so", "BRDFBAKE_COLOUR_MODULE", BRDFB
                           BRDFBAKE_COLOUR_MODULE_SYMBOL, BRDFBAKE_COLOUR_MODULE_ABI};
 
 const LoadedModule& loaded() {
-  static const LoadedModule l = load_module(spec);
+  static const LoadedModule l = load_module<brdfbake_colour_module>(spec);
   return l;
 }
 

@@ -12,7 +12,7 @@ constexpr ModuleSpec spec{"libbrdfbake_oiio.so", "BRDFBAKE_IMAGE_MODULE", BRDFBA
                           BRDFBAKE_IMAGE_MODULE_SYMBOL, BRDFBAKE_IMAGE_MODULE_ABI};
 
 const LoadedModule& loaded() {
-  static const LoadedModule l = load_module(spec);
+  static const LoadedModule l = load_module<brdfbake_image_module>(spec);
   return l;
 }
 

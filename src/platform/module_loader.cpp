@@ -36,33 +36,29 @@ bool is_file(const std::string& path) {
 
 }  // namespace
 
-LoadedModule load_module(const ModuleSpec& spec) {
-  LoadedModule l;
+ModuleEntry find_module_entry(const ModuleSpec& spec) {
+  ModuleEntry e;
   const std::vector<std::string> paths = candidates(spec);
-  if (paths.empty()) l.problem = std::string(spec.env_variable) + "=none";
+  if (paths.empty()) e.problem = std::string(spec.env_variable) + "=none";
   for (const std::string& path : paths) {
     if (!is_file(path)) {
-      l.problem += (l.problem.empty() ? "" : "; ") + ("no " + path);
+      e.problem += (e.problem.empty() ? "" : "; ") + ("no " + path);
       continue;
     }
     // RTLD_LOCAL: the dependency's symbols stay the module's; RTLD_NOW: a missing library fails here.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
-      l.problem = path + " does not load (" + (why ? why : "unknown reason") + ")";
-      return l;
+      e.problem = path + " does not load (" + (why ? why : "unknown reason") + ")";
+      return e;
     }
-    using Entry = const void* (*)();
-    auto entry = reinterpret_cast<Entry>(dlsym(handle, spec.entry_symbol));
-    const void* table = entry ? entry() : nullptr;
-    if (!table || *static_cast<const int*>(table) != spec.abi) {
-      l.problem = path + " is not a brdfbake module of interface version " + std::to_string(spec.abi) + " (" + spec.entry_symbol + ")";
-      return l;
-    }
-    l.table = table;  // never unloaded: the libraries keep threads and caches for the process's life
-    return l;
+    // Never unloaded: the libraries keep threads and caches for the process's life.
+    e.function = dlsym(handle, spec.entry_symbol);
+    e.path = path;
+    if (!e.function) e.problem = path + " has no " + spec.entry_symbol;
+    return e;
   }
-  return l;
+  return e;
 }
 
 std::string module_path(const ModuleSpec& spec) {

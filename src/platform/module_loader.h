@@ -32,9 +32,28 @@ struct LoadedModule {
   std::string problem;
 };
 
-/// Looks for the module and loads it (RTLD_NOW | RTLD_LOCAL; never unloaded). Every table starts
-/// with its `int abi`, checked against spec.abi.
-LoadedModule load_module(const ModuleSpec& spec);
+/// A loaded module's entry function (not yet called) and its path, or nullptr and why not.
+struct ModuleEntry {
+  void* function = nullptr;
+  std::string path, problem;
+};
+
+/// Looks for the module, loads it (RTLD_NOW | RTLD_LOCAL; never unloaded) and finds its entry.
+ModuleEntry find_module_entry(const ModuleSpec& spec);
+
+/// The module's table of type Table, whose first member is its `int abi`, checked against
+/// spec.abi. The entry is called through its own type, `const Table* (*)()`.
+template <class Table>
+LoadedModule load_module(const ModuleSpec& spec) {
+  const ModuleEntry e = find_module_entry(spec);
+  if (!e.function) return {nullptr, e.problem};
+  const Table* table = reinterpret_cast<const Table* (*)()>(e.function)();
+  if (!table || table->abi != spec.abi) {
+    return {nullptr, e.path + " is not a brdfbake module of interface version " + std::to_string(spec.abi) + " (" +
+                         spec.entry_symbol + ")"};
+  }
+  return {table, ""};
+}
 
 /// The path the module would be loaded from, or "" when there is none; loads nothing.
 std::string module_path(const ModuleSpec& spec);

@@ -15,7 +15,4 @@ namespace brdfbake {
 /// what was tried and what to install.
 const brdfbake_colour_module& colour_module(const std::string& needed_for);
 
-/// The path the module would be loaded from, or "" when there is none; loads nothing.
-std::string colour_module_path();
-
 }  // namespace brdfbake

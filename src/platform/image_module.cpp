@@ -11,21 +11,16 @@ namespace {
 constexpr ModuleSpec spec{"libbrdfbake_oiio.so", "BRDFBAKE_IMAGE_MODULE", BRDFBAKE_BUILD_MODULE,
                           BRDFBAKE_IMAGE_MODULE_SYMBOL, BRDFBAKE_IMAGE_MODULE_ABI};
 
-const LoadedModule& loaded() {
-  static const LoadedModule l = load_module<brdfbake_image_module>(spec);
-  return l;
-}
-
 }  // namespace
 
 const brdfbake_image_module& image_module(const std::string& needed_for) {
-  const LoadedModule& l = loaded();
-  if (l.table) return *static_cast<const brdfbake_image_module*>(l.table);
+  const auto& l = loaded_module<brdfbake_image_module>(spec);
+  if (l.table) return *l.table;
   throw UserError(needed_for + " needs brdfbake's OpenImageIO module, which is not available (" + l.problem +
                   "): install OpenImageIO (apt install libopenimageio-dev) and rebuild brdfbake");
 }
 
-bool image_module_available() { return loaded().table != nullptr; }
+bool image_module_available() { return loaded_module<brdfbake_image_module>(spec).table != nullptr; }
 
 std::string image_module_path() { return module_path(spec); }
 

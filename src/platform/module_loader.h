@@ -27,8 +27,9 @@ struct ModuleSpec {
 };
 
 /// A module's table (nullptr if there is none) and, if none, why: what was tried.
+template <class Table>
 struct LoadedModule {
-  const void* table = nullptr;
+  const Table* table = nullptr;
   std::string problem;
 };
 
@@ -44,7 +45,7 @@ ModuleEntry find_module_entry(const ModuleSpec& spec);
 /// The module's table of type Table, whose first member is its `int abi`, checked against
 /// spec.abi. The entry is called through its own type, `const Table* (*)()`.
 template <class Table>
-LoadedModule load_module(const ModuleSpec& spec) {
+LoadedModule<Table> load_module(const ModuleSpec& spec) {
   const ModuleEntry e = find_module_entry(spec);
   if (!e.function) return {nullptr, e.problem};
   const Table* table = reinterpret_cast<const Table* (*)()>(e.function)();
@@ -53,6 +54,14 @@ LoadedModule load_module(const ModuleSpec& spec) {
                          spec.entry_symbol + ")"};
   }
   return {table, ""};
+}
+
+/// load_module<Table>(spec) once per process (thread-safe), on the first call: each table type
+/// belongs to one module.
+template <class Table>
+const LoadedModule<Table>& loaded_module(const ModuleSpec& spec) {
+  static const LoadedModule<Table> l = load_module<Table>(spec);
+  return l;
 }
 
 /// The path the module would be loaded from, or "" when there is none; loads nothing.

@@ -31,21 +31,26 @@ namespace brdfbake {
 
 namespace {
 
-/// OpenEXR's output stream over an AtomicFile's descriptor: OpenEXR would otherwise open the
-/// temporary again by name, and a name can be swapped for a link; a descriptor cannot.
-class TemporaryStream : public Imf::OStream {
+/// OpenEXR's output stream, into memory: OpenEXR writes a file in hundreds of small pieces and
+/// seeks back to fill in its offset table, and the bytes go to the AtomicFile's descriptor in one
+/// write at the end (flush()). OpenEXR never opens the temporary again by name, which a link could
+/// redirect.
+class BufferedOutput : public Imf::OStream {
  public:
-  explicit TemporaryStream(AtomicFile& file) : Imf::OStream(file.temp_path().c_str()), file_(file) {}
-  void write(const char c[], int n) override { file_.write(c, static_cast<size_t>(n)); }
-  uint64_t tellp() override { return checked(lseek(file_.fd(), 0, SEEK_CUR)); }
-  void seekp(uint64_t pos) override { checked(lseek(file_.fd(), static_cast<off_t>(pos), SEEK_SET)); }
+  explicit BufferedOutput(const AtomicFile& file) : Imf::OStream(file.temp_path().c_str()) {}
+  void write(const char c[], int n) override {
+    const size_t end = at_ + static_cast<size_t>(n);
+    if (end > bytes_.size()) bytes_.resize(end);
+    std::copy(c, c + n, bytes_.begin() + static_cast<std::ptrdiff_t>(at_));
+    at_ = end;
+  }
+  uint64_t tellp() override { return at_; }
+  void seekp(uint64_t pos) override { at_ = static_cast<size_t>(std::min<uint64_t>(pos, bytes_.size())); }
+  void flush(AtomicFile& file) const { file.write(bytes_.data(), bytes_.size()); }
 
  private:
-  uint64_t checked(off_t at) const {
-    if (at < 0) throw OutputError("cannot write " + file_.target() + ": " + std::strerror(errno));
-    return static_cast<uint64_t>(at);
-  }
-  AtomicFile& file_;
+  std::vector<char> bytes_;
+  size_t at_ = 0;
 };
 
 }  // namespace
@@ -93,16 +98,15 @@ void write_exr(const Table& t, const std::string& path) {
   Imf::FrameBuffer frame;
   for (int c = 0; c < n; ++c) frame.insert(names[c], Imf::Slice(type, base + c * size, size * n, size * n * w));
   AtomicFile file(path);
+  BufferedOutput stream(file);
   try {
-    TemporaryStream stream(file);
-    Imf::OutputFile out(stream, header);
+    Imf::OutputFile out(stream, header);  // its destructor writes the offset table: before flush()
     out.setFrameBuffer(frame);
     out.writePixels(h);
-  } catch (const OutputError&) {
-    throw;
   } catch (const std::exception& e) {
     throw OutputError("cannot write " + path + ": " + e.what());
   }
+  stream.flush(file);
   file.commit();
 }
 

@@ -89,6 +89,39 @@ bool synced(int fd) {
   return true;
 }
 
+/// Starts writing the temporary's data to disk without waiting: the fsync in the batch's commit then
+/// finds most of it written, and one journal commit can serve every file of the batch. Only a hint:
+/// a file system that cannot (EINVAL, ESPIPE) leaves it all to the fsync.
+void start_writeback(int fd) {
+  sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+}
+
+/// fsync()s a batch's temporary, opened again without following a link and checked to be the file
+/// that was written; false with errno set if it cannot be (then nothing is renamed).
+bool synced_temporary(const OutputBatch::Pending& p) {
+  const int fd = open(p.temp.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0 && (errno == ENOENT || errno == ELOOP)) errno = ESTALE;  // removed, or a link now
+  if (fd < 0) return false;
+  struct stat st {};
+  const bool same = fstat(fd, &st) == 0 && st.st_dev == p.device && st.st_ino == p.inode;
+  const bool ok = same && synced(fd);
+  const int error = same ? errno : ESTALE;
+  close(fd);
+  errno = error;
+  return ok;
+}
+
+/// Every temporary of a batch on disk before any of them is renamed: a power loss cannot leave an
+/// empty file under a target's name.
+void sync_temporaries(const std::vector<OutputBatch::Pending>& files) {
+  for (const OutputBatch::Pending& p : files) {
+    if (!synced_temporary(p)) {
+      throw OutputError("cannot write " + p.target + ": " +
+                        (errno == ESTALE ? "its temporary " + p.temp + " was replaced or removed during the bake" : std::strerror(errno)));
+    }
+  }
+}
+
 /// Makes the renames in `dir` durable: without it a power loss may keep the old names (or, on some
 /// file systems, a new name over an empty file).
 void sync_directory(const std::string& dir) {
@@ -180,13 +213,16 @@ void AtomicFile::write(const void* data, size_t n) {
 void AtomicFile::commit() {
   struct stat st {};
   // On disk before its name is: a power loss cannot leave an empty file under the target's name.
-  if (!synced(fd_) || fstat(fd_, &st) != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
+  // In a batch, the fsync waits for the batch's commit (sync_temporaries), which makes every file
+  // durable before the first rename.
+  if (current_batch) start_writeback(fd_);
+  if ((!current_batch && !synced(fd_)) || fstat(fd_, &st) != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
   const int closed = close(fd_);
   fd_ = -1;
   if (closed != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
   const OutputBatch::Pending p{temp_, target_, st.st_dev, st.st_ino};
   if (current_batch) {
-    current_batch->pending_.push_back(p);  // checked and renamed by its commit()
+    current_batch->pending_.push_back(p);  // synced, checked and renamed by its commit()
   } else {
     rename_into_place(p);
     sync_directories({p});
@@ -207,13 +243,12 @@ void OutputBatch::commit() {
   pending_.clear();
   // Every target is checked before the first rename, so a read-only or linked target found here
   // leaves all of them as they were.
-  for (const Pending& p : pending) {
-    try {
-      check_replaceable(p.target);
-    } catch (...) {
-      remove_temporaries(pending, 0);
-      throw;
-    }
+  try {
+    for (const Pending& p : pending) check_replaceable(p.target);
+    sync_temporaries(pending);
+  } catch (...) {
+    remove_temporaries(pending, 0);
+    throw;
   }
   // Each file replaced is kept (a hard link) until every rename has succeeded: a rename that fails
   // half-way puts the earlier ones back, so the directory is wholly old or wholly new.

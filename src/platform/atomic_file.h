@@ -42,9 +42,9 @@ class AtomicFile {
   int fd() const { return fd_; }
   /// Writes all `n` bytes at the descriptor's position; throws OutputError naming the target.
   void write(const void* data, size_t n);
-  /// Flushes the temporary to disk (fsync) and renames it over the target (or hands it to the
-  /// current OutputBatch, which does so in its commit()); throws OutputError on failure, and for a
-  /// read-only target or one that is a link.
+  /// Flushes the temporary to disk (fsync) and renames it over the target, or starts its writeback
+  /// and hands it to the current OutputBatch, whose commit() flushes and renames; throws
+  /// OutputError on failure, and for a read-only target or one that is a link.
   void commit();
 
  private:
@@ -64,8 +64,9 @@ class OutputBatch {
   OutputBatch(const OutputBatch&) = delete;
   OutputBatch& operator=(const OutputBatch&) = delete;
 
-  /// Checks every target and temporary first, then renames every file handed over and syncs their
-  /// directories; throws OutputError if a file cannot be renamed.
+  /// Checks every target and temporary first and flushes every temporary to disk (fsync), then
+  /// renames every file handed over and syncs their directories; throws OutputError if a file
+  /// cannot be flushed or renamed (before the first rename, nothing has changed).
   void commit();
 
   /// A temporary handed over, with the identity (device, inode) it had when it was written.

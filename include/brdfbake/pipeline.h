@@ -8,7 +8,6 @@
 // renamed into place together at the end: a failed or interrupted bake changes none of them.
 #pragma once
 
-#include <tbb/global_control.h>
 
 #include <functional>
 #include <memory>
@@ -99,8 +98,8 @@ BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& options = {}
 /// an update: the golden files). Build systems declare them as the bake's outputs.
 std::vector<std::string> planned_outputs(const Recipe& recipe, const PipelineOptions& options = {});
 
-/// Limits oneTBB to `threads` workers while the returned object lives (0: all cores, no limit);
-/// throws UserError for a negative count.
-std::unique_ptr<tbb::global_control> thread_limit(int threads);
+/// Limits the bake to `threads` workers while the returned object lives (0: all cores, no limit;
+/// see WorkerLimit); throws UserError for a negative count.
+std::unique_ptr<WorkerLimit> thread_limit(int threads);
 
 }  // namespace brdfbake

@@ -14,8 +14,6 @@
 #include <iostream>
 #include <thread>
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include "chart/tradeoff.h"
 #include "platform/cancel.h"
@@ -73,12 +71,6 @@ std::string run_program(const std::vector<std::string>& argv) {
                            : argv[0] + " was killed by signal " + std::to_string(WTERMSIG(status));
 }
 
-/// The worker threads a bake may use: the -j limit thread_limit set, at most the cores.
-int worker_threads() {
-  return static_cast<int>(std::min<size_t>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-                                           static_cast<size_t>(tbb::this_task_arena::max_concurrency())));
-}
-
 }  // namespace
 
 int run_chart(const ChartCommand& o) {
@@ -88,7 +80,7 @@ int run_chart(const ChartCommand& o) {
   options.repeats = o.repeats > 0 ? o.repeats : default_repeats(o.quick);
   options.budget_ms = o.budget_ms;
   if (!o.quiet) options.log = [](const std::string& m) { std::cerr << "brdfbake chart: " << m << "\n"; };
-  const ChartSetup setup{this_machine(), worker_threads(), o.quick, options.repeats};
+  const ChartSetup setup{this_machine(), worker_count(), o.quick, options.repeats};
   const ChartResult r = run_chart(options);
   ensure_directory(o.output_dir);
   write_text_file(o.output_dir + "/tradeoff.csv", tradeoff_csv(r.points, setup));

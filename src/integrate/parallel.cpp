@@ -5,6 +5,7 @@
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,9 @@
 namespace brdfbake {
 
 namespace {
+
+/// Set by a WorkerLimit of one thread: parallel_items runs everything inline.
+std::atomic<bool> serial_only{false};
 
 /// The stride of the order items run in: coprime with `count` and near count / golden ratio, so
 /// that the items done at any moment sample every part of the table alike, and the ETA drawn from
@@ -49,7 +53,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   };
   // One worker allowed (-j 1) or one item: the calling thread does them, and TBB's pool (its
   // threads, its allocator library) is never started, a third of a small bake's start-up.
-  if (count <= 1 || tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1) {
+  if (count <= 1 || serial_only || tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1) {
     for (int k = 0; k < count && !stop_requested(); ++k) run(k);
   } else {
     tbb::parallel_for(
@@ -64,5 +68,22 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   }
   throw_if_stopped();
 }
+
+int worker_count() {
+  if (serial_only) return 1;
+  return static_cast<int>(std::min<size_t>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+                                           static_cast<size_t>(tbb::this_task_arena::max_concurrency())));
+}
+
+struct WorkerLimit::Tbb {
+  tbb::global_control control;
+};
+
+WorkerLimit::WorkerLimit(int threads) : serial_before_(serial_only) {
+  if (threads == 1) serial_only = true;
+  else if (threads > 1) tbb_ = std::make_unique<Tbb>(Tbb{{tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads)}});
+}
+
+WorkerLimit::~WorkerLimit() { serial_only = serial_before_; }
 
 }  // namespace brdfbake

@@ -285,10 +285,9 @@ std::vector<std::string> planned_outputs(const Recipe& recipe, const PipelineOpt
   return paths;
 }
 
-std::unique_ptr<tbb::global_control> thread_limit(int threads) {
+std::unique_ptr<WorkerLimit> thread_limit(int threads) {
   if (threads < 0) throw UserError("-j " + std::to_string(threads) + ": the thread count must be 0 (all cores) or more");
-  if (threads == 0) return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  return threads == 0 ? nullptr : std::make_unique<WorkerLimit>(threads);
 }
 
 }  // namespace brdfbake

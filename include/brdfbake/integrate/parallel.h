@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 
 namespace brdfbake {
 
@@ -19,5 +20,26 @@ using ProgressFn = std::function<void(double fraction)>;
 /// the items not started are skipped, and an item may throw it itself (its loops check per texel).
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
                     const std::function<double(int)>& weight = {});
+
+/// How many workers parallel_items may use now: 1 under a one-thread limit, else oneTBB's limit,
+/// at most the cores.
+int worker_count();
+
+/// While alive, parallel_items uses at most `threads` workers (0: all cores, no limit). With one,
+/// every item runs on the calling thread and oneTBB is never started (its pool and its allocator
+/// library cost a small bake more than its texels); with more, oneTBB's max_allowed_parallelism
+/// is set. A tbb::global_control of 1 made elsewhere is honoured the same way.
+class WorkerLimit {
+ public:
+  explicit WorkerLimit(int threads);
+  ~WorkerLimit();
+  WorkerLimit(const WorkerLimit&) = delete;
+  WorkerLimit& operator=(const WorkerLimit&) = delete;
+
+ private:
+  struct Tbb;
+  std::unique_ptr<Tbb> tbb_;
+  bool serial_before_;
+};
 
 }  // namespace brdfbake

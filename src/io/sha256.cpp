@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "io/sha256.h"
 
+#include <cpuid.h>
+#include <immintrin.h>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace brdfbake {
@@ -46,20 +48,73 @@ void compress(std::array<uint32_t, 8>& h, const uint8_t* block) {
   for (int i = 0; i < 8; ++i) h[i] += out[i];
 }
 
+/// `blocks` 64-byte blocks into the state with the x86 SHA extensions: the same function as
+/// compress(), four rounds per sha256rnds2 pair, the message schedule by sha256msg1/msg2 (Intel,
+/// "New Instructions Supporting the Secure Hash Algorithm on Intel Architecture Processors",
+/// 2013). The state is held as ABEF and CDGH, the order sha256rnds2 takes.
+__attribute__((target("sha,sse4.1"))) void compress_with_sha_extensions(std::array<uint32_t, 8>& h, const uint8_t* data, size_t blocks) {
+  const __m128i byte_swap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
+  const __m128i dcba = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[0])), 0xB1);
+  const __m128i hgfe = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[4])), 0x1B);
+  __m128i abef = _mm_alignr_epi8(dcba, hgfe, 8), cdgh = _mm_blend_epi16(hgfe, dcba, 0xF0);
+  for (size_t b = 0; b < blocks; ++b, data += 64) {
+    const __m128i abef_in = abef, cdgh_in = cdgh;
+    __m128i w[4];  // w[i % 4]: the schedule's words 4i .. 4i + 3
+#pragma GCC unroll 16
+    for (int i = 0; i < 16; ++i) {
+      __m128i& m = w[i % 4];
+      if (i < 4) {
+        m = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(data + 16 * i)), byte_swap);
+      } else {  // W[t] = s1(W[t-2]) + W[t-7] + s0(W[t-15]) + W[t-16], section 6.2.2
+        const __m128i w7 = _mm_alignr_epi8(w[(i + 3) % 4], w[(i + 2) % 4], 4);
+        m = _mm_sha256msg2_epu32(_mm_add_epi32(_mm_sha256msg1_epu32(m, w[(i + 1) % 4]), w7), w[(i + 3) % 4]);
+      }
+      const __m128i wk = _mm_add_epi32(m, _mm_loadu_si128(reinterpret_cast<const __m128i*>(&k[4 * i])));
+      cdgh = _mm_sha256rnds2_epu32(cdgh, abef, wk);
+      abef = _mm_sha256rnds2_epu32(abef, cdgh, _mm_shuffle_epi32(wk, 0x0E));
+    }
+    abef = _mm_add_epi32(abef, abef_in);
+    cdgh = _mm_add_epi32(cdgh, cdgh_in);
+  }
+  const __m128i feba = _mm_shuffle_epi32(abef, 0x1B), dchg = _mm_shuffle_epi32(cdgh, 0xB1);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[0]), _mm_blend_epi16(feba, dchg, 0xF0));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[4]), _mm_alignr_epi8(dchg, feba, 8));
+}
+
+/// Whether this processor has the SHA extensions and SSE4.1 (CPUID leaf 7 EBX bit 29, leaf 1
+/// ECX bit 19).
+bool has_sha_extensions() {
+  unsigned a, b, c, d;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 19))) return false;
+  return __get_cpuid_count(7, 0, &a, &b, &c, &d) && (b & (1u << 29));
+}
+
+void compress_blocks(std::array<uint32_t, 8>& h, const uint8_t* data, size_t blocks, bool hardware) {
+  if (hardware) return compress_with_sha_extensions(h, data, blocks);
+  for (size_t i = 0; i < blocks; ++i) compress(h, data + 64 * i);
+}
+
 }  // namespace
 
-std::string sha256_hex(const std::vector<uint8_t>& bytes) {
+bool sha256_hardware_available() {
+  static const bool available = has_sha_extensions();
+  return available;
+}
+
+std::string sha256_hex(const std::vector<uint8_t>& bytes) { return sha256_hex(bytes, sha256_hardware_available()); }
+
+std::string sha256_hex(const std::vector<uint8_t>& bytes, bool hardware) {
   std::array<uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};  // section 5.3.3
   const size_t full = bytes.size() / 64 * 64;
-  for (size_t i = 0; i < full; i += 64) compress(h, bytes.data() + i);
+  compress_blocks(h, bytes.data(), full / 64, hardware);
   // Padding (section 5.1.1): 0x80, zeros, the bit length as a 64-bit big-endian number.
   std::vector<uint8_t> tail(bytes.begin() + static_cast<std::ptrdiff_t>(full), bytes.end());
   tail.push_back(0x80);
   while (tail.size() % 64 != 56) tail.push_back(0);
   const uint64_t bits = static_cast<uint64_t>(bytes.size()) * 8;
   for (int i = 7; i >= 0; --i) tail.push_back(static_cast<uint8_t>(bits >> (8 * i)));
-  for (size_t i = 0; i < tail.size(); i += 64) compress(h, tail.data() + i);
+  compress_blocks(h, tail.data(), tail.size() / 64, hardware);
   std::string hex;
   char buf[9];
   for (uint32_t v : h) {
@@ -70,9 +125,12 @@ std::string sha256_hex(const std::vector<uint8_t>& bytes) {
 }
 
 std::string sha256_file(const std::string& path, uint64_t* size) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff length = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+  std::vector<uint8_t> bytes(length > 0 ? static_cast<size_t>(length) : 0);
+  if (length < 0 || !in.seekg(0) || !in.read(reinterpret_cast<char*>(bytes.data()), length) || in.peek() != EOF) {
+    throw std::runtime_error("cannot read " + path);  // or it changed size while read
+  }
   if (size) *size = bytes.size();
   return sha256_hex(bytes);
 }

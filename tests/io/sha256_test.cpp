@@ -18,5 +18,18 @@ TEST(Sha256, MatchesTheFipsExamples) {
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
+TEST(Sha256, TheShaExtensionsGiveThePortableDigestForEveryLength) {
+  if (!sha256_hardware_available()) GTEST_SKIP() << "this processor has no SHA extensions";
+  std::vector<uint8_t> data;
+  uint32_t x = 12345;
+  for (size_t n = 0; n <= 1100; ++n) {  // every padding case, up to 17 blocks
+    EXPECT_EQ(sha256_hex(data, true), sha256_hex(data, false)) << n << " bytes";
+    x = x * 1664525u + 1013904223u;
+    data.push_back(static_cast<uint8_t>(x >> 24));
+  }
+  EXPECT_EQ(sha256_hex(std::vector<uint8_t>(1000000, 'a'), true),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
 }  // namespace
 }  // namespace brdfbake

@@ -29,6 +29,7 @@ brdfbake_test(tables_test tables/dfg_test.cpp tables/energy_test.cpp tables/g1_t
               tables/dfg_independent_test.cpp tables/reflection_test.cpp
               tables/monte_carlo_test.cpp tables/auto_test.cpp tables/storage_test.cpp
               tables/dfg_estimate_test.cpp)
+brdfbake_test(eavg_estimate_test tables/eavg_estimate_test.cpp)
 brdfbake_test(sheen_test tables/sheen_test.cpp tables/sheen_estimate_test.cpp physics/charlie_test.cpp)
 brdfbake_test(diffuse_favg_test tables/diffuse_test.cpp tables/favg_test.cpp tables/cheap_kinds_estimate_test.cpp)
 brdfbake_test(glass_test tables/glass_test.cpp)

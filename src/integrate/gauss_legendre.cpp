@@ -60,6 +60,29 @@ const Rule1D& gauss_legendre(int n) {
   return it->second;
 }
 
+double legendre(int k, double x) {
+  if (k < 0) return 0;
+  double p0 = 1, p1 = x;
+  if (k == 0) return p0;
+  for (int j = 1; j < k; ++j) {
+    const double p2 = ((2 * j + 1) * x * p1 - j * p0) / (j + 1);
+    p0 = p1;
+    p1 = p2;
+  }
+  return p1;
+}
+
+NullRules null_rules(const Rule1D& rule) {
+  const int n = rule.size();
+  NullRules r;
+  for (int i = 0; i < n; ++i) {
+    const double x = 2 * rule.x[i] - 1;
+    r.null1.push_back(rule.w[i] * legendre(n - 1, x));
+    r.null2.push_back(rule.w[i] * legendre(n - 2, x));
+  }
+  return r;
+}
+
 Rule1D composite(const Rule1D& rule, const std::vector<Panel>& panels) {
   Rule1D out;
   for (const Panel& p : panels) {

@@ -14,20 +14,8 @@ namespace brdfbake {
 
 namespace {
 
-/// Legendre polynomial P_k at x in [-1, 1] (three-term recurrence; P_{-1} = 0).
-double legendre(int k, double x) {
-  if (k < 0) return 0;
-  double p0 = 1, p1 = x;
-  if (k == 0) return p0;
-  for (int j = 1; j < k; ++j) {
-    const double p2 = ((2 * j + 1) * x * p1 - j * p0) / (j + 1);
-    p0 = p1;
-    p1 = p2;
-  }
-  return p1;
-}
-
-/// Appends node i of a rule with weight `w` (in ds) and its null-rule weights.
+/// Appends node i of a rule with weight `w` (in ds) and its null-rule weights (gauss_legendre.h:
+/// NullRules, on the panel).
 template <class Table>
 void add_weights(const Rule1D& rule, int i, double w, Table& t) {
   const int n = rule.size();

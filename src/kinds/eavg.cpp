@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Kind eavg: the cosine-weighted average albedo E_avg(alpha) = 2 integral_0^1 E(mu) mu dmu
-// (Kulla & Conty 2017), by an outer Gauss-Legendre rule in mu over the quadrature's E.
+// (Kulla & Conty 2017), by an outer Gauss-Legendre rule in mu over the quadrature's E, its
+// orders sized per panel for the panel's share of E_avg and its error estimate from the panels'
+// null rules (Berntsen & Espelid 1991) plus the inner estimates.
 #include <algorithm>
 #include <cmath>
 
@@ -12,19 +14,63 @@ namespace {
 
 const Channel albedo{"E", "directional albedo with F = 1: integral of f_ss(v, l) n.l dl"};
 
-/// Gauss-Legendre nodes per panel of the outer rule in mu (value, estimate).
+/// The outer rule in mu of a level: the most nodes per panel, and the error each panel is sized
+/// for (its share of E_avg, E <= 1, times the Gauss-Legendre convergence, below this).
 struct OuterOrders {
-  int high, low;
+  int most;
+  double panel_error;
 };
 
-/// Matched to the half-vector rule of each level: over the 32-entry table with the default
-/// inner rule, 5/3 7e-7, 6/4 1.7e-8, 7/5 4.9e-10, 8/6 1.1e-10, where the inner rule takes over.
-constexpr PerLevel<OuterOrders> outer_orders{{5, 3}, {6, 4}, {6, 4}, {7, 5}, {8, 6}, {12, 10}};
+/// Matched to the half-vector rule of each level: the outer error stays below the inner one.
+constexpr PerLevel<OuterOrders> outer_orders{{5, 1e-7}, {6, 1e-9}, {6, 1e-9}, {7, 1e-11}, {8, 1e-12}, {12, 1e-16}};
 
-/// The outer rule over mu in [0, 1] at `n` nodes per panel, panels graded towards 0 (ratio 2)
-/// down to `finest`: 2 mu E(mu) has a mu^2 ln(mu) term at mu = 0 and, for small alpha, a dip of
-/// E near mu ~ alpha (the horizon), so the grading reaches below the smallest alpha.
-Rule1D mu_rule(int n, double finest) { return composite(gauss_legendre(n), graded_panels(0, 1, 0, finest, 0.5)); }
+/// Convergence rate of the outer Gauss-Legendre rule on a panel [h, 2h]: E(mu) is singular at
+/// mu = 0 (G2's 1 / mu) and, for small alpha, at the branch points mu ~ +-i alpha of Lambda(mu) ~
+/// sqrt(1 + alpha^2 / mu^2), all on the imaginary axis; the largest Bernstein ellipse of the
+/// panel that avoids that axis, through mu = 0, has parameter rho = 3 + 2 sqrt(2). The n-point
+/// error falls like rho^-2n.
+const double panel_rho = 3 + 2 * std::sqrt(2.0);
+
+/// The rate the null rules' estimate assumes (gauss_legendre.h: NullRules), below panel_rho:
+/// measured against tanh-sinh on the 32-entry table at every level (tests/tables/eavg_estimate_test.cpp).
+constexpr double null_rho = 5;
+
+/// One panel of the outer rule: its nodes [begin, begin + n) and its null rules' scale.
+struct OuterPanel {
+  int begin, n;
+  double top;  ///< its upper end in mu
+  double null_factor;
+};
+
+/// The outer rule over mu in [0, 1]: panels graded towards 0 (ratio 2) down to `finest`, since
+/// 2 mu E(mu) has a mu^2 ln(mu) term at mu = 0 and, for small alpha, a dip of E near mu ~ alpha
+/// (the horizon); each panel [a, b] holds at most b^2 - a^2 of E_avg, so its order falls
+/// towards 0 (the columns there are the dearest: the inner rule's steps in theta grow like
+/// ln(1 / mu)). The null rules of each panel (gauss_legendre.h) give its error estimate.
+struct OuterRule {
+  std::vector<double> mu, w, null1, null2;
+  std::vector<OuterPanel> panels;
+};
+
+OuterRule outer_rule(const OuterOrders& level, double finest) {
+  OuterRule r;
+  for (const Panel& p : graded_panels(0, 1, 0, finest, 0.5)) {
+    const double content = p.b * p.b - p.a * p.a;
+    const int wanted = static_cast<int>(std::ceil(std::log(content / level.panel_error) / (2 * std::log(panel_rho))));
+    const int n = std::clamp(wanted, 3, level.most);
+    const Rule1D& g = gauss_legendre(n);
+    const NullRules null = null_rules(g);
+    r.panels.push_back({static_cast<int>(r.w.size()), n, p.b, std::pow(null_rho, -(n + 1))});
+    const double h = p.b - p.a;
+    for (int i = 0; i < n; ++i) {
+      r.mu.push_back(p.a + h * g.x[i]);
+      r.w.push_back(h * g.w[i]);
+      r.null1.push_back(h * null.null1[i]);
+      r.null2.push_back(h * null.null2[i]);
+    }
+  }
+  return r;
+}
 
 /// The finest outer panel for a roughness axis: a quarter of its smallest positive alpha, within
 /// [2^-30, 2^-10] (2^-10 leaves 1e-15 of the ln term at alpha = 1).
@@ -36,50 +82,53 @@ double finest_mu_panel(const Axis& roughness) {
   return std::clamp(smallest / 4, 0x1p-30, 0x1p-10);
 }
 
+/// E_avg of one row from E at the outer nodes: the outer rule's value, its panels' null-rule
+/// estimates, the inner estimates carried through the weights, and rounding. The null rules
+/// measure the Legendre coefficients of E, not of 2 mu E, whose linear part the 3-point rule's
+/// second null rule (w P_1) would take for an error; on [a, b] the weight 2 mu <= 2 b scales them.
+Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
+  double value = 0, error = 0;
+  for (const OuterPanel& p : r.panels) {
+    double null1 = 0, null2 = 0;
+    for (int i = p.begin; i < p.begin + p.n; ++i) {
+      const double e_i = e.at(i, row, 0);
+      value += r.w[i] * (2 * r.mu[i] * e_i);
+      null1 += r.null1[i] * e_i;
+      null2 += r.null2[i] * e_i;
+      error += r.w[i] * (2 * r.mu[i] * e.error[e.index(i, row, 0, 0)]);
+    }
+    error += p.null_factor * 2 * p.top * std::max(std::abs(null1), std::abs(null2));
+  }
+  return {{value}, {error + 64 * 0x1p-53 * value}};
+}
+
 /// E_avg by the outer Gauss-Legendre rule in mu over the quadrature's E.
 void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   const Axis& roughness = t.axes[0];
-  const double finest = finest_mu_panel(roughness);
   const OuterOrders& level = outer_orders[spec.level()];
-  const Rule1D outer[2] = {mu_rule(level.high, finest), mu_rule(level.low, finest)};
+  const OuterRule outer = outer_rule(level, finest_mu_panel(roughness));
   const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
-  // E at every outer node of both orders: an E table whose columns are those nodes.
-  std::vector<Axis> nodes_axis{Axis{"NoV", "mu", Mapping::linear, Grid::node, 2}, roughness};
-  Table e[2];
-  for (int o = 0; o < 2; ++o) {
-    nodes_axis[0].size = outer[o].size();
-    e[o] = make_table("E", "energy", nodes_axis, {albedo});
-  }
+  // E at every outer node: an E table whose columns are those nodes.
+  const int nodes = static_cast<int>(outer.mu.size());
+  Table e = make_table("E", "energy", {Axis{"NoV", "mu", Mapping::linear, Grid::node, nodes}, roughness}, {albedo});
   std::vector<double> alphas;
   std::vector<int> rows;
   for (int j = 0; j < roughness.size; ++j) {
     if (roughness.parameter_at(j) > 0) alphas.push_back(roughness.parameter_at(j)), rows.push_back(j);
   }
-  const int n_high = outer[0].size();
   reflection::with_integrand<reflection::Albedo>(spec.distribution, spec.masking, [&](auto f) {
     parallel_items(
-        n_high + outer[1].size(),
-        [&](int k) {
-          const int o = k < n_high ? 0 : 1, i = k < n_high ? k : k - n_high;
-          reflection::integrate_column(rule, f, e[o], i, outer[o].x[i], alphas, rows);
-        },
-        progress);
+        nodes, [&](int i) { reflection::integrate_column(rule, f, e, i, outer.mu[i], alphas, rows); },
+        progress, [&](int i) { return reflection::column_cost(outer.mu[i]); });
   });
   for (int j = 0; j < roughness.size; ++j) {
-    double sum[2] = {0, 0}, inner = 0;
-    for (int o = 0; o < 2; ++o) {
-      for (int i = 0; i < outer[o].size(); ++i) {
-        const double w = 2 * outer[o].x[i] * outer[o].w[i];
-        sum[o] += w * e[o].at(i, j, 0);
-        if (o == 0) inner += w * e[o].error_at(i, j, 0);
-      }
-    }
-    t.at(j, 0, 0) = sum[0];
-    t.error_at(j, 0, 0) = std::abs(sum[0] - sum[1]) + inner + 64 * 0x1p-53 * sum[0];
+    const Estimate<1> avg = outer_sum(outer, e, j);
+    t.at(j, 0, 0) = avg.value[0];
+    t.error_at(j, 0, 0) = avg.error[0];
   }
-  t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels "
-                                    "graded towards mu = 0 (" + std::to_string(level.high) + " and " +
-                                        std::to_string(level.low) + " nodes per panel), E by " +
+  t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards "
+                                    "mu = 0 (up to " + std::to_string(level.most) +
+                                        " nodes per panel, fewer towards 0; error from the panels' null rules), E by " +
                                         reflection::method_description(spec.level())});
 }
 
@@ -131,8 +180,9 @@ extern const KindInfo eavg_kind{
     .channels = channels,
     .bake = bake,
     .model_attributes = reflection::model_attributes,
-    // Measured on the 32-entry table with the outer orders above.
-    .expected_error = {5.5e-6, 7.0e-7, 5.1e-7, 5.3e-9, 1.1e-10, 3.5e-14},
+    // The max estimates measured on the 32-entry table with the outer orders above
+    // (tests/tables/eavg_estimate_test.cpp).
+    .expected_error = {5.5e-7, 4.8e-7, 4.8e-7, 4.4e-11, 1.7e-11, 1.7e-14},
 };
 
 }  // namespace brdfbake

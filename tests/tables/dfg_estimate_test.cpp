@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "integrate/half_vector_quadrature.h"
+#include "half_vector_reference.h"
 #include "kinds/reflection.h"
 
 namespace brdfbake {
@@ -37,13 +38,7 @@ TexelTable<N> integrate(const HalfVectorQuadrature& q, int size) {
   return t;
 }
 
-QuadratureOrder reference_order() {
-  QuadratureOrder o = quadrature_levels()[Level::finest].order;
-  o.n_s = 14;
-  o.n_phi = 2 * o.n_phi;
-  o.layer_threshold = 0;
-  return o;
-}
+QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
 
 /// The largest estimate must be within `sharpness` of the largest true error.
 template <class Integrand>

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// The eavg table's error estimate against its true error, at every level of the ladder, on the
+// default 32-entry table (height-correlated GGX, perceptual roughness, texel centres). The truth:
+// tanh-sinh over mu (tests/support/tanh_sinh.h: a different outer rule and different code than
+// the baker's Gauss-Legendre panels and their null rules), on breakpoints graded towards mu = 0,
+// of E from a half-vector rule beyond the finest level (14 nodes per panel, twice the theta
+// steps, every G2 layer graded; its E is checked against light-space tanh-sinh in
+// dfg_independent_test.cpp and against the finest level in dfg_estimate_test.cpp). Every texel's
+// estimate must bound its true error, and the largest estimate be within 10x of the largest true
+// error (12x at the float levels).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "../support/tanh_sinh.h"
+#include "brdfbake/tables/bake.h"
+#include "brdfbake/tables/kind.h"
+#include "integrate/half_vector_quadrature.h"
+#include "half_vector_reference.h"
+#include "kinds/reflection.h"
+
+namespace brdfbake {
+namespace {
+
+using Albedo = reflection::Integrand<reflection::GgxDensity, reflection::GgxHeightCorrelated<>,
+                                     reflection::Albedo>;
+
+constexpr int size = 32;
+
+double alpha_at(int j) { return ((j + 0.5) / size) * ((j + 0.5) / size); }
+
+QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
+
+/// E_avg of every row by tanh-sinh over mu of the reference E; each mu's column of E is computed
+/// once for all rows.
+std::vector<double> reference_eavg() {
+  const HalfVectorQuadrature q(reference_order());
+  std::vector<double> alphas(size);
+  for (int j = 0; j < size; ++j) alphas[j] = alpha_at(j);
+  std::map<double, std::vector<Estimate<1>>> columns;
+  auto e_at = [&](double mu, int j) {
+    auto [it, inserted] = columns.try_emplace(mu, size);
+    if (inserted) q.integrate_column(mu, alphas, Albedo{}, std::span(it->second));
+    return it->second[j].value[0];
+  };
+  // Ratio-2 breakpoints towards mu = 0 down to 2^-30, below which E_avg holds < 1e-18.
+  const std::vector<double> breaks = test::breakpoints(0, 1, {0}, 0x1p-30);
+  std::vector<double> out(size);
+  for (int j = 0; j < size; ++j) {
+    out[j] = test::integrate([&](double mu) { return 2 * mu * e_at(mu, j); }, breaks, 4);
+  }
+  return out;
+}
+
+Table bake_eavg(Level level) {
+  Job spec;
+  spec.kind = &kind_named("eavg");
+  spec.name = "eavg";
+  spec.size = {size};
+  spec.method = Method::quadrature;
+  spec.quadrature_level = level;
+  return bake(spec);
+}
+
+TEST(EavgEstimate, BoundsEveryTexelAtEveryLevelWithinTenfold) {
+  const std::vector<double> ref = reference_eavg();
+  for (Level level : all_levels) {
+    const Table t = bake_eavg(level);
+    ASSERT_EQ(t.width(), size);
+    double largest_error = 0, largest_estimate = 0;
+    for (int j = 0; j < size; ++j) {
+      const double truth = std::abs(t.at(j, 0, 0) - ref[j]);
+      const double stated = t.error[j];
+      EXPECT_GE(stated, truth) << "level " << name(level) << " row " << j << " alpha " << alpha_at(j);
+      largest_error = std::max(largest_error, truth);
+      largest_estimate = std::max(largest_estimate, stated);
+    }
+    // At finest the truth is the reference's own error and rounding: the estimate only bounds it.
+    // The float levels' estimate is the inner rule's rounding term, 8 float ulps of E at every
+    // node, which E_avg's true error, averaged over mu, meets only to 0.8 ulp: 12x there.
+    const bool float_level = quadrature_levels()[level].order.single_precision;
+    if (level != Level::finest) {
+      EXPECT_LE(largest_estimate, (float_level ? 12 : 10) * largest_error)
+          << "level " << name(level) << ": estimate " << largest_estimate << ", true error " << largest_error;
+    }
+    std::printf("eavg 32 %-10s max true error %.2e  max estimate %.2e  ratio %.1f\n", name(level).c_str(),
+                largest_error, largest_estimate, largest_estimate / largest_error);
+  }
+}
+
+}  // namespace
+}  // namespace brdfbake

@@ -37,49 +37,74 @@ constexpr double null_rho = 5;
 
 /// One panel of the outer rule: its nodes [begin, begin + n) and its null rules' scale.
 struct OuterPanel {
+  double bottom, top;  ///< its ends in mu
   int begin, n;
-  double top;  ///< its upper end in mu
   double null_factor;
 };
 
-/// The outer rule over mu in [0, 1]: panels graded towards 0 (ratio 2) down to `finest`, since
-/// 2 mu E(mu) has a mu^2 ln(mu) term at mu = 0 and, for small alpha, a dip of E near mu ~ alpha
-/// (the horizon); each panel [a, b] holds at most b^2 - a^2 of E_avg, so its order falls
-/// towards 0 (the columns there are the dearest: the inner rule's steps in theta grow like
-/// ln(1 / mu)). The null rules of each panel (gauss_legendre.h) give its error estimate.
+/// The outer rule over mu in [0, 1] of each row: panels graded towards 0 (ratio 2) down to the
+/// row's own `finest` and a last panel [0, finest], since 2 mu E(mu) has a mu^2 ln(mu) term at
+/// mu = 0 and, for small alpha, a dip of E near mu ~ alpha (the horizon). Each panel [a, b]
+/// holds at most b^2 - a^2 of E_avg, so its order falls towards 0; the columns there are the
+/// dearest (the inner rule's steps in theta grow like ln(1 / mu)), and only the rows of small
+/// alpha go deep. The rows share the panels above their depths, and rows of one depth the last
+/// panel. The null rules of each panel (gauss_legendre.h) give its error estimate.
 struct OuterRule {
   std::vector<double> mu, w, null1, null2;
   std::vector<OuterPanel> panels;
+  std::vector<int> node_panel;       ///< the panel of each node
+  std::vector<double> depth;         ///< each row's finest panel width (0: alpha = 0, no rule)
+  bool uses(int row, const OuterPanel& p) const {
+    return depth[row] > 0 && (p.bottom == 0 ? p.top == depth[row] : p.bottom >= depth[row]);
+  }
 };
 
-OuterRule outer_rule(const OuterOrders& level, double finest) {
-  OuterRule r;
-  for (const Panel& p : graded_panels(0, 1, 0, finest, 0.5)) {
-    const double content = p.b * p.b - p.a * p.a;
-    const int wanted = static_cast<int>(std::ceil(std::log(content / level.panel_error) / (2 * std::log(panel_rho))));
-    const int n = std::clamp(wanted, 3, level.most);
-    const Rule1D& g = gauss_legendre(n);
-    const NullRules null = null_rules(g);
-    r.panels.push_back({static_cast<int>(r.w.size()), n, p.b, std::pow(null_rho, -(n + 1))});
-    const double h = p.b - p.a;
-    for (int i = 0; i < n; ++i) {
-      r.mu.push_back(p.a + h * g.x[i]);
-      r.w.push_back(h * g.w[i]);
-      r.null1.push_back(h * null.null1[i]);
-      r.null2.push_back(h * null.null2[i]);
-    }
+void add_outer_panel(OuterRule& r, const OuterOrders& level, Panel p) {
+  const double content = p.b * p.b - p.a * p.a;
+  const int wanted = static_cast<int>(std::ceil(std::log(content / level.panel_error) / (2 * std::log(panel_rho))));
+  const int n = std::clamp(wanted, 3, level.most);
+  const Rule1D& g = gauss_legendre(n);
+  const NullRules null = null_rules(g);
+  r.panels.push_back({p.a, p.b, static_cast<int>(r.w.size()), n, std::pow(null_rho, -(n + 1))});
+  const double h = p.b - p.a;
+  for (int i = 0; i < n; ++i) {
+    r.mu.push_back(p.a + h * g.x[i]);
+    r.w.push_back(h * g.w[i]);
+    r.null1.push_back(h * null.null1[i]);
+    r.null2.push_back(h * null.null2[i]);
+    r.node_panel.push_back(static_cast<int>(r.panels.size()) - 1);
   }
-  return r;
 }
 
-/// The finest outer panel for a roughness axis: a quarter of its smallest positive alpha, within
-/// [2^-30, 2^-10] (2^-10 leaves 1e-15 of the ln term at alpha = 1).
-double finest_mu_panel(const Axis& roughness) {
-  double smallest = 1;
+/// A row's finest outer panel: a quarter of its alpha, within [2^-30, 2^-10] (2^-10 leaves
+/// 1e-15 of the ln term at alpha = 1).
+double finest_mu_panel(double alpha) { return std::clamp(alpha / 4, 0x1p-30, 0x1p-10); }
+
+OuterRule outer_rule(const OuterOrders& level, const Axis& roughness) {
+  OuterRule r;
+  double deepest = 0x1p-10;
   for (int j = 0; j < roughness.size; ++j) {
-    if (roughness.parameter_at(j) > 0) smallest = std::min(smallest, roughness.parameter_at(j));
+    if (roughness.parameter_at(j) > 0) deepest = std::min(deepest, finest_mu_panel(roughness.parameter_at(j)));
   }
-  return std::clamp(smallest / 4, 0x1p-30, 0x1p-10);
+  // The shared panels above `deepest`; each row's depth is the lowest of their ends within its
+  // own finest width, and each depth gets its last panel [0, depth].
+  const std::vector<Panel> graded = graded_panels(0, 1, 0, deepest, 0.5);
+  for (int j = 0; j < roughness.size; ++j) {
+    const double alpha = roughness.parameter_at(j);
+    double d = 0;
+    for (const Panel& p : graded) {
+      if (alpha > 0 && p.b <= finest_mu_panel(alpha)) d = p.b;
+    }
+    r.depth.push_back(alpha > 0 ? std::max(d, deepest) : 0.0);
+  }
+  for (size_t k = 1; k < graded.size(); ++k) add_outer_panel(r, level, graded[k]);
+  std::vector<double> depths = r.depth;
+  std::sort(depths.begin(), depths.end());
+  depths.erase(std::unique(depths.begin(), depths.end()), depths.end());
+  for (double d : depths) {
+    if (d > 0) add_outer_panel(r, level, {0, d});
+  }
+  return r;
 }
 
 /// E_avg of one row from E at the outer nodes: the outer rule's value, its panels' null-rule
@@ -89,6 +114,7 @@ double finest_mu_panel(const Axis& roughness) {
 Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
   double value = 0, error = 0;
   for (const OuterPanel& p : r.panels) {
+    if (!r.uses(row, p)) continue;
     double null1 = 0, null2 = 0;
     for (int i = p.begin; i < p.begin + p.n; ++i) {
       const double e_i = e.at(i, row, 0);
@@ -106,23 +132,29 @@ Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
 void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   const Axis& roughness = t.axes[0];
   const OuterOrders& level = outer_orders[spec.level()];
-  const OuterRule outer = outer_rule(level, finest_mu_panel(roughness));
+  const OuterRule outer = outer_rule(level, roughness);
   const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
-  // E at every outer node: an E table whose columns are those nodes.
+  // E at every outer node for the rows that use it: an E table whose columns are those nodes.
   const int nodes = static_cast<int>(outer.mu.size());
   Table e = make_table("E", "energy", {Axis{"NoV", "mu", Mapping::linear, Grid::node, nodes}, roughness}, {albedo});
-  std::vector<double> alphas;
-  std::vector<int> rows;
-  for (int j = 0; j < roughness.size; ++j) {
-    if (roughness.parameter_at(j) > 0) alphas.push_back(roughness.parameter_at(j)), rows.push_back(j);
+  std::vector<std::vector<double>> alphas(nodes);
+  std::vector<std::vector<int>> rows(nodes);
+  for (int i = 0; i < nodes; ++i) {
+    for (int j = 0; j < roughness.size; ++j) {
+      if (outer.uses(j, outer.panels[outer.node_panel[i]])) {
+        alphas[i].push_back(roughness.parameter_at(j));
+        rows[i].push_back(j);
+      }
+    }
   }
   reflection::with_integrand<reflection::Albedo>(spec.distribution, spec.masking, [&](auto f) {
     parallel_items(
-        nodes, [&](int i) { reflection::integrate_column(rule, f, e, i, outer.mu[i], alphas, rows); },
-        progress, [&](int i) { return reflection::column_cost(outer.mu[i]); });
+        nodes, [&](int i) { reflection::integrate_column(rule, f, e, i, outer.mu[i], alphas[i], rows[i]); },
+        progress, [&](int i) { return reflection::column_cost(outer.mu[i]) * static_cast<double>(rows[i].size()); });
   });
   for (int j = 0; j < roughness.size; ++j) {
-    const Estimate<1> avg = outer_sum(outer, e, j);
+    // alpha = 0, a mirror: E = 1 at every mu.
+    const Estimate<1> avg = outer.depth[j] > 0 ? outer_sum(outer, e, j) : Estimate<1>{{1.0}, {0.0}};
     t.at(j, 0, 0) = avg.value[0];
     t.error_at(j, 0, 0) = avg.error[0];
   }

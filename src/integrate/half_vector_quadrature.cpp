@@ -81,9 +81,10 @@ constexpr double max_distance = 1.5;
 /// is free). Returns the modelled ratio of the errors of the rules of M and M / 2 steps,
 /// exp(-M d) (Trefethen & Weideman 2014, sec. 3: the error of M steps falls like exp(-2 M d)),
 /// with d the distance of the singularity; where the distance is capped, the integrand's own
-/// features set the rate, measured at no less than 0.75 times the cap on the DFG and E tables
-/// (channel B at mu ~ 0.8 is the slowest).
-double theta_rule(double mu, double sin_v, int n_phi, double strip, std::vector<PhiPoint>& points) {
+/// features set the rate, `capped_rate` times the cap (the integrand's, as measured: see
+/// half_vector_detail::capped_rate).
+double theta_rule(double mu, double sin_v, int n_phi, double strip, double capped_rate,
+                  std::vector<PhiPoint>& points) {
   const double T = sin_v / mu, A = std::asinh(T);
   const double ratio = T > 0 ? A / T : 1.0;
   auto sinh_over_T = [&](double y) { return T > 0 ? std::sinh(A * y) / T : y; };
@@ -105,7 +106,7 @@ double theta_rule(double mu, double sin_v, int n_phi, double strip, std::vector<
     const double e = std::exp(A * c);
     points.push_back({2 * weight, k % 2, mu * std::sinh(A * c), mu * e, e});
   }
-  return std::exp(-M * (distance < cap ? d : 0.75 * cap));
+  return std::exp(-M * (distance < cap ? d : capped_rate * cap));
 }
 
 /// mu = 0: only phi < pi/2 is visible, where u_max is infinite. n.l <= cos(phi) vanishes at pi/2
@@ -188,8 +189,13 @@ HalfVectorQuadrature::HalfVectorQuadrature(QuadratureOrder order) : order_(order
         "HalfVectorQuadrature: orders must be >= 1 (>= 3 in s), panel width > 0");
   }
   null_factor_ = std::pow(null_rho(order.n_s), -(order.n_s + 1));
-  for (int d = 1; d <= max_divisor; ++d) s_rules_[d - 1] = s_rules(order.panel_width / d, order);
   grazing_rule_ = {gauss_legendre(order.n_grazing), gauss_legendre(order.n_grazing_check)};
+}
+
+const HalfVectorQuadrature::SRules& HalfVectorQuadrature::s_rules_for(int divisor) const {
+  LazySRules& lazy = s_rules_[divisor - 1];
+  std::call_once(lazy.built, [&] { lazy.rules = s_rules(order_.panel_width / divisor, order_); });
+  return lazy.rules;
 }
 
 HalfVectorQuadrature::SRules HalfVectorQuadrature::s_rules(double W, const QuadratureOrder& order) {
@@ -217,14 +223,14 @@ HalfVectorQuadrature::SRules HalfVectorQuadrature::s_rules(double W, const Quadr
   return s;
 }
 
-double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip,
+double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip, double capped_rate,
                                        std::vector<PhiNode>& nodes) const {
   const double sin_v = std::sqrt(std::max(0.0, 1 - mu * mu));
   // Below mu = 1e-300 e^A would overflow; the view is then grazing to any precision.
   thread_local std::vector<PhiPoint> points;
   double ratio = 0;
   if (mu > 1e-300) {
-    ratio = theta_rule(mu, sin_v, order_.n_phi, phi_strip, points);
+    ratio = theta_rule(mu, sin_v, order_.n_phi, phi_strip, capped_rate, points);
   } else {
     grazing_rule(grazing_rule_[0], grazing_rule_[1], points);
   }
@@ -296,7 +302,7 @@ const PerLevel<QuadratureLevel>& quadrature_levels() {
   // Measured on the 128 x 128 DFG table (max estimate; max true error against a rule beyond the
   // finest level; time on 1 thread, bench/quadrature_bench.cpp, 2-core AVX-512 Zen 5 machine
   // under load from other builds). Every texel's estimate bounds its true error at every level,
-  // on this table and on the 32 x 32 E table (tests/tables/estimate_test.cpp). The float
+  // on this table and on the 32 x 32 E table (tests/tables/dfg_estimate_test.cpp). The float
   // levels' estimates are their rounding term, ~5e-7 where A ~ 1; their true error, ~1.2e-7,
   // is float rounding.
   static const PerLevel<QuadratureLevel> levels{

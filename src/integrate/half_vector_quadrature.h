@@ -43,7 +43,8 @@
 //     Weideman 2014, sec. 3), whose sum is free; |Q_M - Q_{M/2}| is the error of Q_{M/2}, and
 //     Q_M's is that times exp(-M d) for a singularity at distance d (the error of M steps falls
 //     like exp(-2 M d)). Where d is capped (mu -> 1) the integrand's own features set the rate,
-//     measured at no less than 0.75 of the cap.
+//     measured at no less than 0.75 of the cap on the DFG table (its B channel), and at the cap
+//     itself for GGX's E (Integrand::capped_rate).
 //   - in s, two null rules per panel, w P_{n-1} and w P_{n-2} on the n Gauss nodes (Berntsen &
 //     Espelid 1991), measure the Legendre coefficients a_{n-1}, a_{n-2}; for coefficients
 //     falling like rho^-k the Gauss error, set by a_{2n}, is rho^-(n + 1) times them: rho = 5,
@@ -53,9 +54,10 @@
 //   - the channels share the nodes: each channel's estimate is the largest quadrature error of
 //     the texel's channels (B, small where mu -> 1, converges no faster than A), plus the
 //     content of ungraded G2 layers and rounding.
-// Measured on the default tables at every level of the ladder (tests/tables/estimate_test.cpp),
-// every texel's estimate bounds its true error, and the table's largest estimate is within 10x
-// of its largest true error (E 32 x 32 at `fine`: 12.6x). The model holds at the ladder's
+// Measured on the default tables at every level of the ladder (tests/tables/dfg_estimate_test.cpp;
+// eavg_estimate_test.cpp for E_avg over these E), every texel's estimate bounds its true error,
+// and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 2.0
+// to 9.1; E 32 x 32: 3.1 to 8.8). The model holds at the ladder's
 // orders (n_s >= 7, n_phi >= 12 in double); at lower orders the check rule of M / 2 steps is not
 // yet converging at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes`
 // partial sums, so its bits do not depend on the vector width, the thread count or which texels
@@ -72,6 +74,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <mutex>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -163,7 +166,8 @@ struct QuadratureLevel {
 /// The rule at each level of the ladder (integrate/level.h): cost falls as the estimate grows.
 const PerLevel<QuadratureLevel>& quadrature_levels();
 
-/// The half-vector rule of a level, built once and shared by every table and thread.
+/// The half-vector rule of a level, built at its first use and shared by every table and thread
+/// (its node tables are built per panel width at their own first use).
 class HalfVectorQuadrature;
 namespace half_vector_detail {
 template <int N, int L>
@@ -221,7 +225,9 @@ class HalfVectorQuadrature {
   /// rule against its check rule, error(value) / error(check) = exp(-M d) for the trapezoid rule
   /// of M steps and strip distance d; 0 where the rules do not nest (mu = 0: the check rule is
   /// a second Gauss-Legendre rule, whose difference estimates its own error, and is not scaled).
-  double phi_nodes(double mu, double s_cap, double phi_strip, std::vector<PhiNode>& nodes) const;
+  /// Where d is capped, the rate is `capped_rate` times the cap.
+  double phi_nodes(double mu, double s_cap, double phi_strip, double capped_rate,
+                   std::vector<PhiNode>& nodes) const;
 
   /// Node offsets below the top, shared by every column: u = u_top * e, 1 - u / u_max =
   /// omb_top + (1 - omb_top) * m, with e = exp(-delta), m = -expm1(-delta) (or, in the rule in u
@@ -250,6 +256,9 @@ class HalfVectorQuadrature {
     NodeTable table;
   };
   static SRules s_rules(double width, const QuadratureOrder& order);
+  /// The table of width W / divisor, built at its first use, once for all threads: a bake builds
+  /// only the widths its profiles ask for (each table is ~1M instructions to build).
+  const SRules& s_rules_for(int divisor) const;
   /// The nodes' geometry at one phi node in the kernel's arithmetic (structure of arrays, same
   /// indices as NodeTable; `w` includes the phi weight). Each filled stretch runs `max_lanes`
   /// nodes past what any texel uses, so that a block's last lanes always read finite values.
@@ -312,7 +321,11 @@ class HalfVectorQuadrature {
   QuadratureOrder order_;
   /// rho^-(n + 1) for the n-point rule in s (header, "The error estimate").
   double null_factor_ = 0;
-  std::array<SRules, max_divisor> s_rules_;  ///< widths W, W / 2, ...
+  struct LazySRules {
+    std::once_flag built;
+    SRules rules;
+  };
+  mutable std::array<LazySRules, max_divisor> s_rules_;  ///< widths W, W / 2, ...
   std::array<Rule1D, 2> grazing_rule_;
   static constexpr int max_levels = 40;
 };
@@ -360,6 +373,18 @@ template <class Integrand>
 concept FloatRows = Integrand::Profile::float_rows && requires(const Integrand& f) {
   f.template row<float>(0.5, 0.5);
 };
+
+/// Where the strip distance d is capped (mu -> 1), the integrand's own features set the theta
+/// rule's rate: Integrand::capped_rate times the cap if it states one (measured on its tables),
+/// else 0.75, the slowest measured on the DFG table (channel B at mu ~ 0.8).
+template <class Integrand>
+constexpr double capped_rate() {
+  if constexpr (requires { Integrand::capped_rate; }) {
+    return Integrand::capped_rate;
+  } else {
+    return 0.75;
+  }
+}
 
 /// The per-texel functor of an integrand in the arithmetic Real.
 template <class Real, class Integrand>
@@ -492,7 +517,7 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
   using Profile = typename Integrand::Profile;
   static_assert(Profile::s_divisor >= 1 && Profile::s_divisor <= max_divisor);
   constexpr int L = lanes<Real>;
-  const SRules& s = s_rules_[Profile::s_divisor - 1];
+  const SRules& s = s_rules_for(Profile::s_divisor);
   using Row = decltype(half_vector_detail::row_in<Real>(integrand, mu, 1.0));
   using half_vector_detail::accumulate;
   const int rows = static_cast<int>(alphas.size());
@@ -510,7 +535,8 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
   skipped.assign(rows, 0.0);
   lay.resize(rows);
   const NodeTable& t = s.table;
-  const double theta_ratio = phi_nodes(mu, Profile::s_cap, Profile::phi_strip, phi);
+  const double theta_ratio =
+      phi_nodes(mu, Profile::s_cap, Profile::phi_strip, half_vector_detail::capped_rate<Integrand>(), phi);
   for (const PhiNode& p : phi) {
     int most_levels = 0, most_panels = 0, most_tops = 0;
     for (int j = 0; j < rows; ++j) {

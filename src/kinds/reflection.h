@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "integrate/half_vector_quadrature.h"
@@ -153,6 +154,15 @@ template <class Density, class MaskingForm, class Weights>
 struct Integrand {
   static constexpr int channels = Weights::count;
   using Profile = typename Density::Profile;
+  /// The theta rule's rate where the strip distance is capped, in units of the cap
+  /// (integrate/half_vector_quadrature.h: half_vector_detail::capped_rate): the DFG's B channel
+  /// converges the slowest, at 0.75; the E of height-correlated GGX, alone, at the cap itself
+  /// (measured on the E table at every level, tests/tables/dfg_estimate_test.cpp; the other
+  /// models' E keep 0.75, unmeasured).
+  static constexpr double capped_rate = std::is_same_v<Weights, Albedo> && std::is_same_v<Density, GgxDensity> &&
+                                                std::is_same_v<MaskingForm, GgxHeightCorrelated<>>
+                                            ? 1.0
+                                            : 0.75;
 
   /// One texel's integrand in the arithmetic Real: double, or float for the quadrature's float
   /// kernel.

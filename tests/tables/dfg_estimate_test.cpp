@@ -83,9 +83,10 @@ TEST(EmbeddedEstimate, BoundsEveryTexelOfTheDfgTableWithinTenfold) {
 }
 
 TEST(EmbeddedEstimate, BoundsEveryTexelOfTheAlbedoTable) {
-  // At `fine` the E table's estimate is 12.6x its true error: the theta rate is modelled for
-  // the slowest channel (the DFG's B near mu = 0.8), which E converges faster than.
-  expect_sharp_bounds<Albedo>(32, "E 32^2", 15.0);
+  // E's theta rule converges faster than the DFG's B where the strip distance is capped
+  // (Integrand::capped_rate): at the rate of the DFG, E's estimate at `fine` was 12.9x its true
+  // error.
+  expect_sharp_bounds<Albedo>(32, "E 32^2", 10.0);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "integrate/half_vector_quadrature.h"
+#include "half_vector_reference.h"
 #include "kinds/reflection.h"
 
 namespace brdfbake {
@@ -37,13 +38,7 @@ TexelTable<N> integrate(const HalfVectorQuadrature& q, int size) {
   return t;
 }
 
-QuadratureOrder reference_order() {
-  QuadratureOrder o = quadrature_levels()[Level::finest].order;
-  o.n_s = 14;
-  o.n_phi = 2 * o.n_phi;
-  o.layer_threshold = 0;
-  return o;
-}
+QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
 
 /// The largest estimate must be within `sharpness` of the largest true error.
 template <class Integrand>
@@ -88,9 +83,10 @@ TEST(EmbeddedEstimate, BoundsEveryTexelOfTheDfgTableWithinTenfold) {
 }
 
 TEST(EmbeddedEstimate, BoundsEveryTexelOfTheAlbedoTable) {
-  // At `fine` the E table's estimate is 12.6x its true error: the theta rate is modelled for
-  // the slowest channel (the DFG's B near mu = 0.8), which E converges faster than.
-  expect_sharp_bounds<Albedo>(32, "E 32^2", 15.0);
+  // E's theta rule converges faster than the DFG's B where the strip distance is capped
+  // (Integrand::capped_rate): at the rate of the DFG, E's estimate at `fine` was 12.9x its true
+  // error.
+  expect_sharp_bounds<Albedo>(32, "E 32^2", 10.0);
 }
 
 }  // namespace

@@ -5,12 +5,15 @@
 // estimate, its max TRUE error (against a reference rule finer than the finest level, computed
 // once) and their ratio, and the cost per texel and per node evaluation as counters; and the
 // 1024 x 1024 table on 1 thread, whose time per texel should match the 128 x 128 one's (no
-// allocation per column).
+// allocation per column). BENCH_ORDER="N_S N_PHI" measures that rule, in double, in place of each
+// level's (what a candidate rung would cost and give).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <thread>
 #include <vector>
@@ -125,12 +128,21 @@ Accuracy accuracy(const DfgTable& table, const DfgTable& ref) {
   return a;
 }
 
+/// The level's order, or with BENCH_ORDER="n_s n_phi" (a rule to try, in double) that one.
+QuadratureOrder order_to_measure(Level l) {
+  QuadratureOrder o = quadrature_levels()[l].order;
+  if (const char* tried = std::getenv("BENCH_ORDER"); tried && std::sscanf(tried, "%d %d", &o.n_s, &o.n_phi) == 2) {
+    o.single_precision = false;
+  }
+  return o;
+}
+
 void dfg_table(benchmark::State& state) {
   const Level l = all_levels[state.range(0)];
   const int threads = static_cast<int>(state.range(1));
   const int size = static_cast<int>(state.range(2));
   state.SetLabel(name(l));
-  const HalfVectorQuadrature q(quadrature_levels()[l].order);
+  const HalfVectorQuadrature q(order_to_measure(l));
   const std::vector<double> a = alphas(size);
   DfgTable table(size, std::vector<Estimate<2>>(size));
   for (auto _ : state) {

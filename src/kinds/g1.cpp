@@ -24,6 +24,21 @@ IsotropicNdf ndf_of(Distribution d, double alpha) {
   return {[alpha](double t2) { return beckmann::D_tan2(t2, alpha); }, alpha, true, IsotropicNdf::Shape::beckmann};
 }
 
+/// Nodes per panel of the GGX or Beckmann rule at the spec's level.
+int panel_nodes(const Job& spec) {
+  return (spec.distribution == Distribution::beckmann ? lambda_panel_nodes_beckmann : lambda_panel_nodes_ggx)[spec.level()];
+}
+
+/// How the table's error estimate is made, for its method attribute.
+std::string estimate_description(const Job& spec) {
+  if (spec.distribution == Distribution::charlie) {
+    const LambdaOrder& o = lambda_orders[spec.level()];
+    return "error estimate = |" + std::to_string(o.n_high) + " - " + std::to_string(o.n_low) + " nodes per panel|";
+  }
+  return std::to_string(panel_nodes(spec)) + " nodes per panel, error estimate from their null rules of degree n - 1 "
+         "and n - 2 and each panel's Bernstein ellipse (one pass)";
+}
+
 /// D(m) for the Monte Carlo samples: Charlie from cos_m (its width alpha = r), else reflection's.
 template <class Real>
 Real ndf_value(Distribution d, const Vec3<Real>& m, Real alpha) {
@@ -77,7 +92,7 @@ Estimate<1> lambda_estimate(const Job& spec, double mu, double alpha, uint64_t t
     return e;
   }
   if (spec.method != Method::mc) {
-    return lambda_numeric(ndf_of(spec.distribution, alpha), mu, lambda_orders[spec.level()]);
+    return lambda_numeric(ndf_of(spec.distribution, alpha), mu, {panel_nodes(spec), 0});
   }
   const McSettings& mc = spec.mc;
   const bool charlie = spec.distribution == Distribution::charlie;
@@ -135,13 +150,11 @@ Table bake(const Job& spec, const ProgressFn& progress) {
     t.attributes.push_back({"method", "Lambda = (1/mu) integral <-v.m>_+ D(m) dm by " +
                                           reflection::monte_carlo_description(spec.mc)});
   } else {
-    const LambdaOrder& o = lambda_orders[spec.level()];
     const std::string panels = closed_form ? "panels graded from the kink at theta_m = pi/2 - theta_v"
                                            : "in y with theta_m = theta_k + (pi/2 - theta_k) y^2 from the kink "
                                              "theta_k = pi/2 - theta_v, panels graded towards the horizon (Charlie)";
     t.attributes.push_back({"method", "Lambda by Gauss-Legendre over theta_m of D(m) times the closed-form "
-                                      "phi integral of <-v.m>_+, " + panels + "; error estimate = |" + std::to_string(o.n_high) +
-                                      " - " + std::to_string(o.n_low) + " nodes per panel| (level " +
+                                      "phi integral of <-v.m>_+, " + panels + "; " + estimate_description(spec) + " (level " +
                                       name(spec.level()) + ")"});
   }
   if (closed_form) {
@@ -179,8 +192,8 @@ extern const KindInfo g1_kind{
     .bake = bake,
     .upper_bound = upper_bound,
     .model_attributes = model_attributes,
-    // Max estimate over the 64 x 64 GGX table with integrate/smith_lambda.h's lambda_orders.
-    .expected_error = {7.5e-6, 5.2e-8, 5.2e-8, 3.3e-10, 3.9e-11, 3.2e-13},
+    // Max estimate over the 64 x 64 GGX table with integrate/smith_lambda.h's lambda_panel_nodes_ggx.
+    .expected_error = {6.7e-9, 1.1e-10, 2.5e-12, 1e-13, 1e-13, 1e-13},
     .mc_needs_back_facing_normals = true,
 };
 

@@ -20,26 +20,46 @@ IsotropicNdf beckmann_ndf(double alpha) {
 const double mus[] = {1e-6, 1e-4, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.999999};
 const double alphas[] = {1e-6, 1e-3, 0.01, 0.1, 0.3, 0.5, 0.8, 1.0};
 
-/// Numeric Lambda of ndf_of(alpha) against the closed form `exact`, and its estimate's honesty.
+/// Numeric Lambda of ndf_of(alpha) against the closed form `exact`, and its estimate's honesty:
+/// the two-order estimate (the default order) and the embedded one at every `ladder` order. The
+/// closed form itself errs by `reference` of its value (Beckmann's erfc form cancels: at mu = 0.7,
+/// alpha = 0.8 it is 0.0097402165860300954 against 0.00974021658603012485 to 40 digits, 3e-15 off,
+/// while the numeric value is within 5e-18).
 template <class NdfOf, class Exact>
-void expect_closed_form(NdfOf ndf_of, Exact exact_of) {
+void expect_closed_form(NdfOf ndf_of, Exact exact_of, const std::vector<int>& ladder, double reference) {
   for (double mu : mus) {
     for (double alpha : alphas) {
       const Estimate<1> e = lambda_numeric(ndf_of(alpha), mu);
-      const double exact = exact_of(mu, alpha);
+      const double exact = exact_of(mu, alpha), slack = reference * exact;
       EXPECT_NEAR(e.value[0], exact, 1e-11 * (1 + exact)) << "mu " << mu << " alpha " << alpha;
-      EXPECT_LE(std::abs(e.value[0] - exact), e.error[0]) << "estimate too small at mu " << mu << " alpha " << alpha;
+      EXPECT_LE(std::abs(e.value[0] - exact), e.error[0] + slack) << "estimate too small at mu " << mu << " alpha " << alpha;
       EXPECT_LT(e.error[0], 1e-9 * (1 + exact));
+      for (int n : ladder) {
+        const Estimate<1> embedded = lambda_numeric(ndf_of(alpha), mu, {n, 0});
+        EXPECT_LE(std::abs(embedded.value[0] - exact), embedded.error[0] + slack)
+            << "embedded estimate too small at n " << n << " mu " << mu << " alpha " << alpha;
+        EXPECT_LT(embedded.error[0], 1e-5 * (1 + exact)) << n << " " << mu << " " << alpha;
+      }
+      const Estimate<1> finest = lambda_numeric(ndf_of(alpha), mu, {ladder.back(), 0});
+      EXPECT_NEAR(finest.value[0], exact, 1e-12 * (1 + exact)) << "mu " << mu << " alpha " << alpha;
     }
   }
 }
 
+/// The ladder's orders: lambda_panel_nodes_ggx or _beckmann at every level.
+std::vector<int> orders_of(const PerLevel<int>& nodes) {
+  std::vector<int> n;
+  for (Level level : all_levels) n.push_back(nodes[level]);
+  return n;
+}
+
 TEST(SmithLambda, NumericMatchesGgxClosedForm) {
-  expect_closed_form(ggx_ndf, [](double mu, double alpha) { return ggx::Lambda(mu, alpha); });
+  expect_closed_form(ggx_ndf, [](double mu, double alpha) { return ggx::Lambda(mu, alpha); }, orders_of(lambda_panel_nodes_ggx), 0);
 }
 
 TEST(SmithLambda, NumericMatchesBeckmannClosedForm) {
-  expect_closed_form(beckmann_ndf, [](double mu, double alpha) { return beckmann::Lambda(mu, alpha); });
+  expect_closed_form(beckmann_ndf, [](double mu, double alpha) { return beckmann::Lambda(mu, alpha); },
+                     orders_of(lambda_panel_nodes_beckmann), 1e-14);
 }
 
 TEST(SmithLambda, EdgesOfTheDomain) {

@@ -51,9 +51,8 @@ Table default_g1(Distribution d, Level level) {
 TEST(G1Table, EstimateBoundsTheTrueErrorAtEveryLevel) {
   // Against the closed forms (Heitz 2014 eq. 72 and 80), Lambda and G1 at every texel: the
   // stated estimate bounds the true error, beyond the closed form's own rounding (Beckmann's
-  // 1 - sqrt(pi) c e^(c^2) erfc(c) cancels to ~1e-14 of Lambda). The estimate is the difference
-  // of two orders, the lower one's error: measured on this table, 2000x (draft) down to 8x (fine)
-  // the true max; it must not grow.
+  // 1 - sqrt(pi) c e^(c^2) erfc(c) cancels to ~1e-14 of Lambda), and the table's max estimate is
+  // within 10x of its max true error (measured 1.7 to 5.1 with the embedded estimate).
   for (Distribution d : {Distribution::ggx, Distribution::beckmann}) {
     for (Level level : all_levels) {
       const Table t = default_g1(d, level);
@@ -67,7 +66,7 @@ TEST(G1Table, EstimateBoundsTheTrueErrorAtEveryLevel) {
           max_true = std::max(max_true, truth), max_estimate = std::max(max_estimate, estimate);
         }
       }
-      EXPECT_LE(max_estimate, 3000 * max_true) << name(d) << " " << name(level);
+      EXPECT_LE(max_estimate, 10 * max_true) << name(d) << " " << name(level);
       // The ladder (g1_kind.expected_error) states the GGX table's max estimate to 2x, so that
       // method = "auto" starts where it should.
       if (d == Distribution::ggx) {

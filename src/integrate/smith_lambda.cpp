@@ -52,34 +52,38 @@ double panel_rho(std::complex<double> z, double a, double b, bool squeeze) {
   return std::min(bernstein_rho(2.0 * y - 1.0), bernstein_rho(-2.0 * y - 1.0));
 }
 
-/// A few singularities of the integrand in a panel's variable.
+/// A few singularities of the integrand in a panel's variable. They come in conjugate pairs
+/// (the integrand is real), which have the same Bernstein parameter: one of each is listed.
 struct Singularities {
-  std::array<std::complex<double>, 8> z;
+  std::array<std::complex<double>, 6> z;
   int count = 0;
-  void add(std::complex<double> s) { z[count++] = s; }
-  void add_pair(double re, double im) { add({re, im}), add({re, -im}); }
+  void add(double re, double im) { z[count++] = {re, im}; }
 };
 
 template <class Map, class Singular>
 void append(std::vector<LambdaNode>& out, const Rule1D& rule, const std::vector<Panel>& panels,
             double x_kink, bool kink, Map map, Singular singular, std::vector<double>* rho) {
+  const size_t first = out.size();
   for (size_t p = 0; p < panels.size(); ++p) {
     const double a = panels[p].a, h = panels[p].b - panels[p].a;
+    const bool squeeze = kink && p == 0;
     if (rho) {
-      const bool squeeze = kink && p == 0;
       double r = squeeze ? INFINITY : panel_rho(x_kink, a, a + h, false);  // the kink's branch point
       const Singularities z = singular(panels[p]);
       for (int k = 0; k < z.count; ++k) r = std::min(r, panel_rho(z.z[k], a, a + h, squeeze));
       rho->push_back(r);
     }
-    for (int i = 0; i < rule.size(); ++i) {
+    for (int i = 0; i < rule.size(); ++i) {  // x - x_kink and dx, kept in tan_theta and weight
       const double y = rule.x[i];
-      const bool squeeze = kink && p == 0;
-      const double offset = squeeze ? h * y * y : (a - x_kink) + h * y;  // x - x_kink
-      const double dx = squeeze ? 2 * h * y * rule.w[i] : h * rule.w[i];
-      const auto [tan_theta, sin_above, cos_above, dtheta_dx] = map(x_kink + offset, offset);
-      out.push_back({tan_theta, sin_above, cos_above, dx * dtheta_dx});
+      const double offset = squeeze ? h * y * y : (a - x_kink) + h * y;
+      out.push_back({offset, 0, 0, squeeze ? 2 * h * y * rule.w[i] : h * rule.w[i]});
     }
+  }
+  // The map, in a loop of its own over the range's nodes: no calls or branches, so it vectorises.
+  for (size_t i = first; i < out.size(); ++i) {
+    const double offset = out[i].tan_theta;
+    const auto [tan_theta, sin_above, cos_above, dtheta_dx] = map(x_kink + offset, offset);
+    out[i] = {tan_theta, sin_above, cos_above, out[i].weight * dtheta_dx};
   }
 }
 
@@ -133,10 +137,10 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
   // exp(-c x) on [-1, 1] has Chebyshev coefficients ~ (c / 2)^k / k!: from a_{n-1} to a_{2n} they
   // fall by (c / 2)^(n + 1) (n - 1)! / (2n)!, as for a Bernstein parameter (2 / c) factorial_rate.
   double log_factorials = 0;
-  for (int k = n; k <= 2 * n; ++k) log_factorials += std::log(k);
+  for (int k = n; rho && ndf.gaussian_tail && k <= 2 * n; ++k) log_factorials += std::log(k);
   const double factorial_rate = std::exp(log_factorials / (n + 1));
   const Rule1D& rule = gauss_legendre(n);
-  const double alpha = ndf.alpha;
+  const double alpha = ndf.alpha, log_alpha = std::log(alpha);
   const double sin_o = std::sqrt(std::max(0.0, 1 - mu * mu));
   const double theta_k = std::atan2(mu, sin_o);  // pi/2 - theta_o
   const double tan_k = mu / sin_o;
@@ -154,8 +158,8 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
            },
            [&](const Panel&) {  // the mirror of the kink, cos(theta) = 0, GGX's poles
              Singularities z;
-             z.add({-t_k, 0}), z.add_pair(0, 1 / alpha);
-             if (ggx_poles) z.add_pair(0, 1);
+             z.add(-t_k, 0), z.add(0, 1 / alpha);
+             if (ggx_poles) z.add(0, 1);
              return z;
            }, rho);
   }
@@ -175,14 +179,14 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
          },
          [&](const Panel& panel) {  // the mirror of the kink, cos(theta) = 0, GGX's poles
            Singularities z;
-           z.add_pair(s_k, pi), z.add_pair(-std::log(alpha), pi / 2);
-           if (ggx_poles) z.add_pair(0, pi / 2);
+           z.add(s_k, pi), z.add(-log_alpha, pi / 2);
+           if (ggx_poles) z.add(0, pi / 2);
            if (ndf.gaussian_tail) {
              // exp(-t^2) as exp(-c x) on the panel's [-1, 1], with c = d(t^2)/dx at its top end
              // (measured: the panel's mean slope understates the loss of rate), placed on the real
              // axis at the Bernstein parameter r of its coefficients' fall: w = (r + 1 / r) / 2.
              const double c = std::exp(2 * panel.b) * (panel.b - panel.a), r = 2 / c * factorial_rate;
-             z.add({0.5 * (panel.a + panel.b) + 0.25 * (panel.b - panel.a) * (r + 1 / r), 0});
+             z.add(0.5 * (panel.a + panel.b) + 0.25 * (panel.b - panel.a) * (r + 1 / r), 0);
            }
            return z;
          }, rho);
@@ -198,8 +202,8 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
          [&](const Panel&) {  // the mirror of the kink, GGX's poles at tan(theta) = +-i alpha
            const double a = std::atanh(std::min(alpha, 0.999));
            Singularities z;
-           z.add({-theta_k, 0});
-           if (ggx_poles) z.add_pair(0, a), z.add_pair(pi, a);
+           z.add(-theta_k, 0);
+           if (ggx_poles) z.add(0, a), z.add(pi, a);
            return z;
          }, rho);
   return nodes;

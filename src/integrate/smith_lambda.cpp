@@ -104,13 +104,15 @@ double gaussian_tail_end(double t_a) { return std::log(t_a) + 0.5 * std::log1p(4
 
 /// Panels on [s_a, s_end]: `finest` wide at s_a (twice if `kink`: the squeezed first panel and the
 /// next, so that the kink is a panel's width from the second), then growing by 2 up to 1/2. Under
-/// a Gaussian tail also no wider than t^2 rising by 4 (1 in the kink's panel): D ~ exp(-t^2)
-/// changes over 1 / (2 t^2) in s.
+/// a Gaussian tail also no wider than t^2 rising by 4 plus half its rise from s_a (1 in the kink's
+/// panel): D ~ exp(-t^2) changes over 1 / (2 t^2) in s, and has fallen by e^-(rise) already.
 std::vector<Panel> s_panels(double s_a, double s_end, double finest, bool kink, bool gaussian_tail) {
   std::vector<Panel> panels;
   for (double s = s_a, w = finest; s < s_end;) {
     double width = std::min(w, 0.5);
-    const double rise = kink && panels.empty() ? 1.0 : 4.0;  // of t^2 = e^(2s)
+    // The rise of t^2 = e^(2s) a panel may span: 1 at the kink, else 4 plus half of its rise so
+    // far (D has fallen by e^-(that rise): the panels of the far tail carry little).
+    const double rise = kink && panels.empty() ? 1.0 : 4.0 + 0.5 * (std::exp(2 * s) - std::exp(2 * s_a));
     if (gaussian_tail) width = std::min(width, 0.5 * std::log1p(rise * std::exp(-2 * s)));
     const double b = s_end - s < 1.5 * width ? s_end : s + width;
     panels.push_back({s, b});
@@ -182,10 +184,10 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
            z.add(s_k, pi), z.add(-log_alpha, pi / 2);
            if (ggx_poles) z.add(0, pi / 2);
            if (ndf.gaussian_tail) {
-             // exp(-t^2) as exp(-c x) on the panel's [-1, 1], with c = d(t^2)/dx at its top end
-             // (measured: the panel's mean slope understates the loss of rate), placed on the real
-             // axis at the Bernstein parameter r of its coefficients' fall: w = (r + 1 / r) / 2.
-             const double c = std::exp(2 * panel.b) * (panel.b - panel.a), r = 2 / c * factorial_rate;
+             // exp(-t^2) as exp(-c x) on the panel's [-1, 1], c = half the rise of t^2 over it,
+             // placed on the real axis at the Bernstein parameter r of its coefficients' fall:
+             // w = (r + 1 / r) / 2. (Valid from n = 9: at n = 6 it falls up to 30x short.)
+             const double c = 0.5 * (std::exp(2 * panel.b) - std::exp(2 * panel.a)), r = 2 / c * factorial_rate;
              z.add(0.5 * (panel.a + panel.b) + 0.25 * (panel.b - panel.a) * (r + 1 / r), 0);
            }
            return z;
@@ -296,19 +298,17 @@ const NullRules& null_rules(int n) {
 
 /// |null rule| rho^-(n + 1) bounds a panel's Gauss error to within a factor: measured, true /
 /// estimate with the factor 1 reaches 1.22 (GGX, n = 5..12) on the default 64 x 64 table and 1.8
-/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann 0.99 at n = 8 on the table but 7
-/// on the grid (2.3 at n = 8 with mu = 0.01, alpha = 0.3), hence its ladder starts at n = 9.
-double null_rule_safety(bool gaussian_tail) { return gaussian_tail ? 4.0 : 2.0; }
+/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann (n = 9..14) 0.04 and 0.15. At
+/// n = 8 Beckmann's reached 2.3 on the grid (mu = 0.01, alpha = 0.3): its ladder starts at 9.
+constexpr double null_rule_safety = 2;
 /// No panel's rate is taken above this: beyond it the null rules are at rounding anyway.
 constexpr double rho_cap = 16;
 
 /// Panel by panel: the value, and the error of the n-point rule from its own nodes: the null
 /// rules' measure of a_{n-1} and a_{n-2} times rho^-(n + 1) (the coefficients falling like
 /// rho^-k up to a_{2n}, which sets the Gauss error), rho the panel's own Bernstein parameter.
-void sum_with_null_rules(const std::vector<double>& terms, const std::vector<double>& rho, int n, bool gaussian_tail,
-                         double& sum, double& error) {
+void sum_with_null_rules(const std::vector<double>& terms, const std::vector<double>& rho, int n, double& sum, double& error) {
   const NullRules& null = null_rules(n);
-  const double safety = null_rule_safety(gaussian_tail);
   for (size_t p = 0; p < rho.size(); ++p) {
     double panel = 0, null1 = 0, null2 = 0;
     for (int i = 0; i < n; ++i) {
@@ -316,7 +316,7 @@ void sum_with_null_rules(const std::vector<double>& terms, const std::vector<dou
       panel += t, null1 += t * null.p1[i], null2 += t * null.p2[i];
     }
     sum += panel;
-    error += safety * std::max(std::abs(null1), std::abs(null2)) * std::pow(std::min(rho[p], rho_cap), -(n + 1));
+    error += null_rule_safety * std::max(std::abs(null1), std::abs(null2)) * std::pow(std::min(rho[p], rho_cap), -(n + 1));
   }
 }
 
@@ -350,7 +350,7 @@ Estimate<1> lambda_numeric(const IsotropicNdf& ndf, double mu, LambdaOrder order
   if (order.n_low == 0) {
     std::vector<double> rho;
     const std::vector<double> terms = lambda_terms(ndf, view, order.n_high, &rho);
-    sum_with_null_rules(terms, rho, order.n_high, ndf.gaussian_tail, sum, difference);
+    sum_with_null_rules(terms, rho, order.n_high, sum, difference);
   } else {
     sum_with_two_orders(lambda_terms(ndf, view, order.n_high, nullptr), lambda_terms(ndf, view, order.n_low, nullptr), order,
                         sum, difference);

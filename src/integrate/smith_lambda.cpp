@@ -151,6 +151,8 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
   // ln 2 above the kink, and its first panel is no wider than that distance.
   const double t_lo = std::max(std::exp(-3.0), 2 * t_k);
   std::vector<LambdaNode> nodes;
+  nodes.reserve(32 * n);  // ~12 panels; more for small alpha (the s range is longer)
+  if (rho) rho->reserve(32);
   const bool kink_in_t = t_k < std::exp(-3.0);
   if (kink_in_t) {  // t in [t_k, t_lo]: d theta / dt = alpha cos^2
     append(nodes, rule, t_panels(t_k, t_lo), t_k, true,
@@ -298,8 +300,8 @@ const NullRules& null_rules(int n) {
 
 /// |null rule| rho^-(n + 1) bounds a panel's Gauss error to within a factor: measured, true /
 /// estimate with the factor 1 reaches 1.22 (GGX, n = 5..12) on the default 64 x 64 table and 1.8
-/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann (n = 9..14) 0.04 and 0.15. At
-/// n = 8 Beckmann's reached 2.3 on the grid (mu = 0.01, alpha = 0.3): its ladder starts at 9.
+/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann (n = 9..14) 0.04 and 0.15 (at
+/// n = 8 up to 3.5 on the table: its ladder starts at 9).
 constexpr double null_rule_safety = 2;
 /// No panel's rate is taken above this: beyond it the null rules are at rounding anyway.
 constexpr double rho_cap = 16;

@@ -37,7 +37,7 @@
 // singularity in the panel's variable (the kink's branch point, its mirror, cos(theta) = 0, GGX's
 // poles; in y for the squeezed panel), and for Beckmann's exp(-t^2), entire, the rate at which its
 // coefficients fall between a_n and a_2n. Rounding is added. Measured on the default 64 x 64
-// tables at every level (bench/g1_bench.cpp): every texel bounded, the max estimate 1.7 to 5.1
+// tables at every level (bench/g1_bench.cpp): every texel bounded, the max estimate 1.7 to 4.8
 // times the max true error. The two-order estimate (|n_high - n_low| per panel), which bounds any
 // NDF but loosely, remains for the Charlie NDF and any other.
 #pragma once
@@ -97,8 +97,10 @@ Estimate<1> charlie_mu_lambda(double mu, double r, const LambdaOrder& order);
 /// The orders of Charlie's Lambda (charlie_mu_lambda) at each level, which sheen shares.
 inline constexpr PerLevel<LambdaOrder> lambda_orders{{8, 5}, {10, 7}, {10, 7}, {12, 9}, {16, 12}, {24, 20}};
 
-/// Nodes per panel of the GGX and Beckmann Lambda at each level, with the embedded estimate.
-/// Beckmann's rule starts at 8, where its estimate bounds every texel (at 7 it falls 4x short).
+/// Nodes per panel of the GGX and Beckmann Lambda at each level, with the embedded estimate (max
+/// estimate over the 64 x 64 GGX table: 6.6e-9, 1.0e-10, 2.4e-12, then the rounding, 1e-13).
+/// Beckmann's starts at 9, where its estimate bounds every texel (at 8 it misses 17 of the 64 x 64
+/// table by up to 1.7x; its error there, 6e-12, is GGX's at 7 nodes anyway).
 inline constexpr PerLevel<int> lambda_panel_nodes_ggx{5, 6, 7, 8, 10, 12};
 inline constexpr PerLevel<int> lambda_panel_nodes_beckmann{9, 10, 11, 12, 13, 14};
 

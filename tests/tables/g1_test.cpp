@@ -52,7 +52,7 @@ TEST(G1Table, EstimateBoundsTheTrueErrorAtEveryLevel) {
   // Against the closed forms (Heitz 2014 eq. 72 and 80), Lambda and G1 at every texel: the
   // stated estimate bounds the true error, beyond the closed form's own rounding (Beckmann's
   // 1 - sqrt(pi) c e^(c^2) erfc(c) cancels to ~1e-14 of Lambda), and the table's max estimate is
-  // within 10x of its max true error (measured 1.7 to 5.1 with the embedded estimate).
+  // within 10x of its max true error (measured 1.7 to 4.8 with the embedded estimate).
   for (Distribution d : {Distribution::ggx, Distribution::beckmann}) {
     for (Level level : all_levels) {
       const Table t = default_g1(d, level);

@@ -2,9 +2,9 @@
 // The g1 kind's ladder on the default recipe's table (64 x 64, texel centres, perceptual
 // roughness alpha = r^2), GGX and Beckmann: per level, us per texel on one thread (the fastest of
 // `reps` bakes), the max true error of Lambda against the closed forms (physics/microfacet.h), the
-// max stated estimate, their ratio, the texels whose estimate is below their true error (beyond
-// 1e-13 of Beckmann's closed form, whose 1 - sqrt(pi) c e^(c^2) erfc(c) cancels to ~1e-13 of it),
-// and the largest true error / estimate.
+// max stated estimate, their ratio, the texels whose estimate is below their true error, and the
+// largest true error / estimate. Beckmann's closed form is evaluated in long double: in double,
+// its erfc form cancels to ~3e-15 of Lambda (at mu = 0.7, alpha = 0.8, against 40 digits).
 //   g1_bench [SIZE] [REPS]
 // Not Google Benchmark: one line per level, for the README's ladder.
 #include <tbb/global_control.h>
@@ -37,6 +37,12 @@ Job default_g1(Distribution d, int size, Level level) {
   return s;
 }
 
+/// Beckmann's Lambda = exp(-c^2) / (2 c sqrt(pi)) - erfc(c) / 2, c = mu / (alpha sin), in long double.
+double beckmann_reference(double mu, double alpha) {
+  const long double c = mu / (alpha * std::sqrt(1 - (long double)mu * mu));
+  return double(std::exp(-c * c) / (2 * c * std::sqrt(3.14159265358979323846264338327950288L)) - std::erfc(c) / 2);
+}
+
 /// Lambda's max true error, max estimate and unbounded texels over the table.
 void print_accuracy(const Table& t, Distribution d, double us) {
   double truth = 0, estimate = 0;
@@ -45,13 +51,13 @@ void print_accuracy(const Table& t, Distribution d, double us) {
   for (int j = 0; j < t.height(); ++j) {
     for (int i = 0; i < t.width(); ++i) {
       const double mu = t.axes[0].parameter_at(i), alpha = t.axes[1].parameter_at(j);
-      const double exact = Lambda(d, mu, alpha), error = std::abs(t.at(i, j, 0) - exact);
-      const double stated = t.error[t.index(i, j, 0, 0)], reference = d == Distribution::beckmann ? 1e-13 * exact : 0;
+      const double exact = d == Distribution::beckmann ? beckmann_reference(mu, alpha) : Lambda(d, mu, alpha);
+      const double error = std::abs(t.at(i, j, 0) - exact), stated = t.error[t.index(i, j, 0, 0)];
       truth = std::max(truth, error), estimate = std::max(estimate, stated);
-      unbounded += error > stated + reference;
-      if (std::getenv("BENCH_SHOW") && error > stated + reference)
+      unbounded += error > stated;
+      if (std::getenv("BENCH_SHOW") && error > stated)
         std::printf("  mu %.9g alpha %.9g value %.17g exact %.17g est %.3g true/est %.3g\n", mu, alpha, t.at(i, j, 0), exact, stated, error / stated);
-      worst = std::max(worst, std::max(0.0, error - reference) / stated);
+      worst = std::max(worst, error / stated);
     }
   }
   std::printf(" %9.3f  %9.2e  %9.2e  %7.2f  %9d  %6.2f\n", us, truth, estimate, estimate / truth, unbounded, worst);

@@ -188,7 +188,7 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
            if (ndf.gaussian_tail) {
              // exp(-t^2) as exp(-c x) on the panel's [-1, 1], c = half the rise of t^2 over it,
              // placed on the real axis at the Bernstein parameter r of its coefficients' fall:
-             // w = (r + 1 / r) / 2. (Valid from n = 9: at n = 6 it falls up to 30x short.)
+             // w = (r + 1 / r) / 2. (Valid from n = 10: at n = 6 it falls up to 30x short.)
              const double c = 0.5 * (std::exp(2 * panel.b) - std::exp(2 * panel.a)), r = 2 / c * factorial_rate;
              z.add(0.5 * (panel.a + panel.b) + 0.25 * (panel.b - panel.a) * (r + 1 / r), 0);
            }
@@ -300,8 +300,8 @@ const NullRules& null_rules(int n) {
 
 /// |null rule| rho^-(n + 1) bounds a panel's Gauss error to within a factor: measured, true /
 /// estimate with the factor 1 reaches 1.22 (GGX, n = 5..12) on the default 64 x 64 table and 1.8
-/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann (n = 9..14) 0.04 and 0.15 (at
-/// n = 8 up to 3.5 on the table: its ladder starts at 9).
+/// on a 70 x 70 grid of mu and alpha from 1e-6 to 1; Beckmann (n = 10..16) 1.3 on the table
+/// against its closed form in long double (at n = 9 up to 3.2: its ladder starts at 10).
 constexpr double null_rule_safety = 2;
 /// No panel's rate is taken above this: beyond it the null rules are at rounding anyway.
 constexpr double rho_cap = 16;

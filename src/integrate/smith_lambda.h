@@ -87,7 +87,7 @@ std::vector<LambdaNode> lambda_nodes(double mu, const IsotropicNdf& ndf, int n, 
 
 /// Lambda(mu) of `ndf` and its error estimate. Lambda(1) = 0; at mu = 0 Lambda is infinite and
 /// the caller must not ask. The embedded estimate (n_low = 0) is calibrated for GGX at n >= 5 and
-/// Beckmann at n >= 8 (lambda_panel_nodes); the two-order one bounds any NDF, loosely.
+/// Beckmann at n >= 10 (lambda_panel_nodes_*); the two-order one bounds any NDF, loosely.
 Estimate<1> lambda_numeric(const IsotropicNdf& ndf, double mu, LambdaOrder order = {});
 
 /// mu Lambda(mu) of the Charlie sheen NDF of roughness r (physics/charlie.h), which has no closed
@@ -99,9 +99,10 @@ inline constexpr PerLevel<LambdaOrder> lambda_orders{{8, 5}, {10, 7}, {10, 7}, {
 
 /// Nodes per panel of the GGX and Beckmann Lambda at each level, with the embedded estimate (max
 /// estimate over the 64 x 64 GGX table: 6.6e-9, 1.0e-10, 2.4e-12, then the rounding, 1e-13).
-/// Beckmann's starts at 9, where its estimate bounds every texel (at 8 it misses 17 of the 64 x 64
-/// table by up to 1.7x; its error there, 6e-12, is GGX's at 7 nodes anyway).
+/// Beckmann's starts at 10, where its estimate bounds every texel of the 64 x 64 table against
+/// the closed form in long double (at 9 it misses 98 texels by up to 1.6x, at errors ~1e-14; its
+/// error at 10, 1.4e-14, is already the rounding's).
 inline constexpr PerLevel<int> lambda_panel_nodes_ggx{5, 6, 7, 8, 10, 12};
-inline constexpr PerLevel<int> lambda_panel_nodes_beckmann{9, 10, 11, 12, 13, 14};
+inline constexpr PerLevel<int> lambda_panel_nodes_beckmann{10, 11, 12, 13, 14, 16};
 
 }  // namespace brdfbake

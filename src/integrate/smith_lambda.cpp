@@ -269,29 +269,27 @@ BRDFBAKE_VECTOR_CLONES void lambda_terms(const IsotropicNdf& ndf, const ViewAngl
 
 /// The null rules P_{n-1} and P_{n-2} (Legendre polynomials on the panel) at the n Gauss nodes:
 /// sum_i w_i f_i P_k(x_i) measures f's Legendre coefficient a_k, exactly for polynomials of degree
-/// up to 2n - 1 - k (Berntsen & Espelid 1991).
-struct NullRules {
+/// up to 2n - 1 - k (Berntsen & Espelid 1991). The terms summed carry the weights w_i already, so
+/// these are gauss_legendre.h's null rules without them.
+struct LegendreAtNodes {
   std::vector<double> p1, p2;
 };
 
-NullRules compute_null_rules(int n) {
+LegendreAtNodes compute_null_rules(int n) {
   const Rule1D& rule = gauss_legendre(n);
-  NullRules r;
-  std::vector<double> p(n);
+  LegendreAtNodes r;
   for (int i = 0; i < n; ++i) {
     const double x = 2 * rule.x[i] - 1;
-    p[0] = 1, p[1] = x;
-    for (int k = 1; k + 1 < n; ++k) p[k + 1] = ((2 * k + 1) * x * p[k] - k * p[k - 1]) / (k + 1);  // Bonnet
-    r.p1.push_back(p[n - 1]), r.p2.push_back(p[n - 2]);
+    r.p1.push_back(legendre(n - 1, x)), r.p2.push_back(legendre(n - 2, x));
   }
   return r;
 }
 
 /// The null rules of n nodes, computed once (as gauss_legendre's rules are).
-const NullRules& null_rules(int n) {
+const LegendreAtNodes& lambda_null_rules(int n) {
   if (n < 3) throw std::invalid_argument("lambda_numeric: the null-rule estimate needs at least 3 nodes per panel");
   static std::mutex lock;
-  static std::map<int, NullRules> rules;  // addresses stay valid as the map grows
+  static std::map<int, LegendreAtNodes> rules;  // addresses stay valid as the map grows
   std::lock_guard<std::mutex> guard(lock);
   auto it = rules.find(n);
   if (it == rules.end()) it = rules.emplace(n, compute_null_rules(n)).first;
@@ -310,7 +308,7 @@ constexpr double rho_cap = 16;
 /// rules' measure of a_{n-1} and a_{n-2} times rho^-(n + 1) (the coefficients falling like
 /// rho^-k up to a_{2n}, which sets the Gauss error), rho the panel's own Bernstein parameter.
 void sum_with_null_rules(const std::vector<double>& terms, const std::vector<double>& rho, int n, double& sum, double& error) {
-  const NullRules& null = null_rules(n);
+  const LegendreAtNodes& null = lambda_null_rules(n);
   for (size_t p = 0; p < rho.size(); ++p) {
     double panel = 0, null1 = 0, null2 = 0;
     for (int i = 0; i < n; ++i) {

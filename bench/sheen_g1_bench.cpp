@@ -9,7 +9,8 @@
 // With `finest`, the sheen reference is the finest level's table (for sizes whose tanh-sinh
 // reference takes too long); the finest level's own line then shows 0. Environment: BENCH_LEVEL
 // runs one level only; BENCH_REF_FILE caches the finest table's values; BENCH_SHOW=1 lists the
-// texels whose estimate is below their true error, BENCH_SHOW=2 with sheen's tanh-sinh there too.
+// texels whose estimate is below their true error, BENCH_SHOW=2 with sheen's tanh-sinh there too;
+// BENCH_MAX=1 names the texel of the largest estimate.
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -55,13 +56,20 @@ void show_unbounded(const Table& t, size_t k, double value, double reference, do
 Accuracy accuracy(const Table& t, const std::vector<double>& reference, int channel) {
   Accuracy a;
   const int n = t.channel_count();
+  size_t at_max = 0;
   for (size_t k = 0; k < reference.size(); ++k) {
     if (!std::isfinite(reference[k])) continue;
     const double truth = std::abs(t.values[k * n + channel] - reference[k]), e = t.error[k * n + channel];
+    if (e > a.estimate) at_max = k;
     a.true_error = std::max(a.true_error, truth), a.estimate = std::max(a.estimate, e);
     a.unbounded += truth > e;
     a.worst = std::max(a.worst, truth / e);
     if (std::getenv("BENCH_SHOW") && truth > e) show_unbounded(t, k, t.values[k * n + channel], reference[k], e);
+  }
+  if (std::getenv("BENCH_MAX")) {
+    std::printf("  largest estimate at mu %.17g p %.17g: true %.3g est %.3g\n", t.axes[0].parameter_at(static_cast<int>(at_max % t.width())),
+                t.axes[1].parameter_at(static_cast<int>(at_max / t.width())), std::abs(t.values[at_max * n + channel] - reference[at_max]),
+                t.error[at_max * n + channel]);
   }
   return a;
 }

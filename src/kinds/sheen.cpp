@@ -27,10 +27,12 @@
 // halved towards it, with Lambda interpolated on the panel's own nodes (panel_nodes). The clamp
 // of gltf_fit puts a kink in W where V = 1 (clamp_kinks): a texel splits the panels holding one
 // there, and grades the piece of the first panel beyond it away from the fit's branch point at 0
-// (graded_from_origin). Two orders on the same panels give the value and the estimate: their
-// difference bounds the value's error only where both rules resolve every non-smooth point, which
-// is what the gradings above are sized for (each was found where the estimate fell below the
-// true error). mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
+// (graded_from_origin). Three orders on the same panels (n, n - d, n - 2d) give the value and the
+// estimate: per panel, the value's two differences extrapolated at half their contraction rate
+// (extrapolated_error). That bounds the value's error only where every rule resolves every
+// non-smooth point, which is what the gradings above are sized for (each was found where the
+// estimate fell below the true error). Before issue 15 the estimate was the difference to the
+// second order alone, the lower order's error: 60-8000x the value's. mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
 // branch-free with fixed_math's exp and log1p, so it vectorises.
 
 #include <algorithm>
@@ -52,15 +54,19 @@ namespace brdfbake {
 
 namespace {
 
-/// Nodes per panel of the two orders (value, estimate) in mu_l and phi, and how many times the
-/// mu_l panels next to mu are halved towards it where D has its cone (see cone_row).
+/// The value's order and the two lower ones of the estimate (geometric_error).
+constexpr int orders = 3;
+
+/// Nodes per panel of the three orders (value, two for the estimate), the same in mu_l and phi,
+/// and how many times the mu_l panels next to mu are halved towards it where D has its cone (see
+/// cone_row).
 struct SheenOrder {
-  int n_mu_high, n_mu_low, n_phi_high, n_phi_low, cone_levels;
+  int n[orders], cone_levels;
 };
 
-/// The orders at each level of the ladder.
-constexpr PerLevel<SheenOrder> sheen_orders{
-    {6, 4, 6, 4, 2}, {8, 5, 8, 5, 3}, {8, 5, 8, 5, 3}, {10, 7, 10, 7, 4}, {12, 9, 12, 9, 6}, {16, 12, 16, 12, 8}};
+/// The orders at each level of the ladder: equal steps, as geometric_error assumes.
+constexpr PerLevel<SheenOrder> sheen_orders{{{6, 4, 2}, 2},   {{8, 6, 4}, 3},    {{8, 6, 4}, 3},
+                                            {{10, 7, 4}, 4}, {{12, 9, 6}, 6}, {{16, 12, 8}, 8}};
 
 /// Nodes of the phi rule evaluated together: a fixed block, so that the loop over it vectorises
 /// the same way at every vector width and the sum over it runs in node order.
@@ -174,8 +180,8 @@ struct Row {
   double r, half_k, norm;
   bool cone;
   std::vector<Panel> panels;       ///< the same for both orders
-  std::vector<LightNode> nodes[2];  ///< panel by panel, n per panel
-  int n[2];
+  std::vector<LightNode> nodes[orders];  ///< panel by panel, n per panel
+  int n[orders];
 };
 
 }  // namespace
@@ -183,9 +189,9 @@ struct Row {
 namespace {
 
 Row make_row(const Job& spec, double r, double finest0, const SheenOrder& o) {
-  Row row{r, 0.5 / r, (2 + 1 / r) / (2 * pi), cone_row(r), mu_l_panels(finest0), {}, {o.n_mu_high, o.n_mu_low}};
+  Row row{r, 0.5 / r, (2 + 1 / r) / (2 * pi), cone_row(r), mu_l_panels(finest0), {}, {o.n[0], o.n[1], o.n[2]}};
   const LambdaOrder& lambda_order = lambda_orders[spec.level()];
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < orders; ++k) {
     const Rule1D rule = composite(gauss_legendre(row.n[k]), row.panels);
     for (int i = 0; i < rule.size(); ++i) {
       LightNode node{rule.x[i], std::sqrt(sin2_of(rule.x[i])), rule.w[i]};
@@ -325,16 +331,30 @@ std::vector<double> clamp_kinks(const Row& row, const ViewTerms& v) {
 /// The rules a texel shares with its row: phi rules by grading level and the barycentric
 /// weights, for both orders, and the cone's grading.
 struct TexelRules {
-  std::vector<PhiRule> phi[2];
-  std::vector<double> bary[2];
+  std::vector<PhiRule> phi[orders];
+  std::vector<double> bary[orders];
   int cone_levels;
 };
+
+/// The error of the value's order on one panel, from its differences to the next two orders,
+/// d_fine = |Q_n - Q_m| and d_mid = |Q_m - Q_l| (n - m = m - l). Where the differences contract
+/// by r = d_fine / d_mid < 1/2, geometric convergence would put Q_n's error at ~ d_fine r
+/// (integrate/estimate.h's geometric_error); this takes half that rate, d_fine sqrt(r), twice,
+/// and d_fine itself (Q_m's error, a bound for Q_n's) where they do not contract or d_mid is
+/// rounding. Half the rate, because the low orders (draft's 2-node rule) are not yet converging at
+/// their asymptotic rate, nor are panels graded to a non-smooth point, which converge
+/// algebraically: with the full rate 44 texels of a 16 x 16 gltf_fit table were unbounded at
+/// draft (by up to 10x) and 8 at coarse; with half of it none (bench/sheen_g1_bench.cpp).
+double extrapolated_error(double d_fine, double d_mid, double noise) {
+  if (!(d_mid > noise) || 2 * d_fine > d_mid) return d_fine;
+  return std::min(d_fine, 2 * d_fine * std::sqrt(d_fine / d_mid));
+}
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
 /// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
 Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
   const double s = std::sqrt(sin2_of(v.mu));
-  double sum = 0, difference = 0, lambda_part = 0, part[2];
+  double sum = 0, error = 0, lambda_part = 0, part[orders];
   // P(mu_l) ~ |mu_l - mu|^(k + 1) integrates to a singular part ~ w^(k + 2): the level's halvings
   // are sized for the sharpest cone (k = 1), flatter ones need proportionally fewer.
   const int cone_levels = std::min(rules.cone_levels, cone_depth(3 * rules.cone_levels, 2 * row.half_k + 2));
@@ -348,15 +368,15 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
     if (k == 0) lambda_part += l.weight * 4 * v.mu * w * w * p * (l.lambda_error + v.lambda_error);
   };
   const std::vector<double> kinks = spec.visibility == SheenVisibility::gltf_fit ? clamp_kinks(row, v) : std::vector<double>{};
-  // Panel by panel: the value, and the orders' difference summed as |difference| per panel, which
-  // does not cancel where the low order errs both ways (at r = 1/16, mu = 1/4 the 8- and 5-node
-  // sums agreed to 1e-9 while the 8-node one erred by 1e-8).
+  // Panel by panel: the value, and its extrapolated_error from the three orders summed per panel,
+  // which does not cancel where the low orders err both ways (at r = 1/16, mu = 1/4 the 8- and
+  // 5-node sums agreed to 1e-9 while the 8-node one erred by 1e-8).
   for (int p = 0; p < static_cast<int>(row.panels.size()); ++p) {
     const Panel& panel = row.panels[p];
     const double half = (panel.b - panel.a) / 2;
     const bool cone = row.cone && v.mu > panel.a - half && v.mu < panel.b + half;
     const bool kinked = std::any_of(kinks.begin(), kinks.end(), [&](double x) { return x > panel.a && x < panel.b; });
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < orders; ++k) {
       part[k] = 0;
       if (cone || kinked) {
         for (const LightNode& l : panel_nodes(spec, row, k, p, v.mu, cone ? cone_levels : 0, kinks, rules.bary[k])) add(k, l);
@@ -364,14 +384,15 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
         for (int i = 0; i < row.n[k]; ++i) add(k, row.nodes[k][static_cast<size_t>(p) * row.n[k] + i]);
       }
     }
-    sum += part[0], difference += std::abs(part[0] - part[1]);
+    sum += part[0];
+    error += extrapolated_error(std::abs(part[0] - part[1]), std::abs(part[1] - part[2]), 0x1p-50 * std::abs(part[0]));
   }
   Estimate<1> e;
   e.value[0] = row.norm * sum;
   // Two orders, Lambda's own estimate carried through dW/dLambda, rounding, and 2^-80 (8e-25)
   // absolute: in rows of r < 0.004, whose narrow lobe meets few light directions at some views, E
   // falls to 1e-24-1e-40, which the rules do not resolve relatively (draft erred by 2e-3 of it).
-  e.error[0] = row.norm * (difference + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-80;
+  e.error[0] = row.norm * (error + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-80;
   return e;
 }
 
@@ -428,9 +449,10 @@ void describe(Table& t, const Job& spec, const SheenOrder& o) {
                      "and 1 (split at 1/2) and, where D = sin^(1/r) has its cone at h = n, towards n.l = n.v" +
                      (spec.visibility == SheenVisibility::gltf_fit ? ", split where the clamped V reaches 1," : ",") + " times "
                      "Gauss-Legendre in phi_l on [0, pi] graded towards pi as deep as each node needs; "
-                     "value at " + std::to_string(o.n_mu_high) + " x " + std::to_string(o.n_phi_high) +
-                     " nodes per panel, error estimate = |value - the same panels at " + std::to_string(o.n_mu_low) +
-                     " x " + std::to_string(o.n_phi_low) + "| + Lambda's estimate + rounding; n.v = 0 and "
+                     "value at " + std::to_string(o.n[0]) + " x " + std::to_string(o.n[0]) +
+                     " nodes per panel, error estimate = per panel, the value's differences from the same panels at " +
+                     std::to_string(o.n[1]) + " and " + std::to_string(o.n[2]) +
+                     " nodes extrapolated at half their contraction rate, + Lambda's estimate + rounding; n.v = 0 and "
                      "r = 0 in closed form (level " + name(spec.level()) + ")"});
 }
 
@@ -440,9 +462,9 @@ Table bake(const Job& spec, const ProgressFn& progress) {
                        {{"E", "Charlie sheen directional albedo with F = 1: integral of f_sheen(v, l) n.l dl (visibility " +
                                   name(spec.visibility) + ")"}});
   const SheenOrder& o = sheen_orders[spec.level()];
-  const TexelRules rules{{phi_rules(o.n_phi_high), phi_rules(o.n_phi_low)},
-                         {barycentric_weights(o.n_mu_high), barycentric_weights(o.n_mu_low)},
-                         o.cone_levels};
+  TexelRules rules;
+  for (int k = 0; k < orders; ++k) rules.phi[k] = phi_rules(o.n[k]), rules.bary[k] = barycentric_weights(o.n[k]);
+  rules.cone_levels = o.cone_levels;
   const double finest0 = finest_light_panel(t);
   bool clamped = false;
   std::mutex lock;

@@ -339,15 +339,18 @@ struct TexelRules {
 /// The error of the value's order on one panel, from its differences to the next two orders,
 /// d_fine = |Q_n - Q_m| and d_mid = |Q_m - Q_l| (n - m = m - l). Where the differences contract
 /// by r = d_fine / d_mid < 1/2, geometric convergence would put Q_n's error at ~ d_fine r
-/// (integrate/estimate.h's geometric_error); this takes half that rate, d_fine sqrt(r), twice,
-/// and d_fine itself (Q_m's error, a bound for Q_n's) where they do not contract or d_mid is
-/// rounding. Half the rate, because the low orders (draft's 2-node rule) are not yet converging at
-/// their asymptotic rate, nor are panels graded to a non-smooth point, which converge
-/// algebraically: with the full rate 44 texels of a 16 x 16 gltf_fit table were unbounded at
-/// draft (by up to 10x) and 8 at coarse; with half of it none (bench/sheen_g1_bench.cpp).
+/// (integrate/estimate.h's geometric_error, which states twice that); this takes half that rate,
+/// 8 d_fine sqrt(r), and d_fine itself (Q_m's error, a bound for Q_n's) where they do not contract
+/// or d_mid is rounding. Half the rate, because the low orders (draft's 2-node rule) are not yet
+/// converging at their asymptotic rate, nor are panels graded to a non-smooth point, which
+/// converge algebraically: with the full rate 44 texels of a 16 x 16 gltf_fit table were
+/// unbounded at draft (by up to 10x) and 8 at coarse; with half of it and the factor 2 a few
+/// texels of the 128 x 128 table at draft, fine and production (by up to 1.34x), with 4 one of
+/// the ashikhmin table at fine (1.63x: mu = 1/256, r = 0.0128); with 8 none
+/// (bench/sheen_g1_bench.cpp).
 double extrapolated_error(double d_fine, double d_mid, double noise) {
   if (!(d_mid > noise) || 2 * d_fine > d_mid) return d_fine;
-  return std::min(d_fine, 2 * d_fine * std::sqrt(d_fine / d_mid));
+  return std::min(d_fine, 8 * d_fine * std::sqrt(d_fine / d_mid));
 }
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
@@ -537,7 +540,10 @@ extern const KindInfo sheen_kind{
     // gltf_fit and ashikhmin, at each level (bench/sheen_g1_bench.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
-    .expected_error = {1.1e-4, 4.2e-6, 4.2e-6, 8.0e-9, 5.4e-11, 4.8e-13},
+    // Measured with the three orders' extrapolated_error (issue 15; every texel bounded at every
+    // level against the finest level): max true error 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13
+    // (gltf_fit) and 2.2e-7, 4.2e-10, 4.2e-10, 1.4e-11, 4.5e-13 (ashikhmin).
+    .expected_error = {6.2e-5, 2.4e-7, 2.4e-7, 1.9e-9, 5.3e-11, 3.9e-13},
 };
 
 }  // namespace brdfbake

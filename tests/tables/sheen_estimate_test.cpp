@@ -41,9 +41,10 @@ TEST(SheenEstimate, BoundsTheTrueErrorAtEveryTexelAndLevel) {
         max_true = std::max(max_true, err), max_estimate = std::max(max_estimate, estimate);
       }
     }
-    // Measured (6 x 6): the max estimate is 10^2-10^4 times the max true error, not yet the
-    // issue's 10x; this catches an estimate that stops being an error estimate at all.
-    EXPECT_LT(max_estimate, 1e5 * std::max(max_true, 1e-16)) << name(level);
+    // Measured (6 x 6): the max estimate is 16-210 times the max true error (the three orders'
+    // extrapolation; the difference to one lower order it replaced was 10^2-10^4 times), not yet
+    // the 10x; this catches an estimate that falls back to the lower order's error.
+    EXPECT_LT(max_estimate, 1e3 * std::max(max_true, 1e-16)) << name(level);
   }
 }
 

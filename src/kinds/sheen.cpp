@@ -105,7 +105,11 @@ std::vector<PhiRule> phi_rules(int n) {
 /// H = 0 at d = 2 asinh(sqrt(a / b)). The finest panel must be ~ d; a single panel serves d >= pi / 4.
 /// This is the level whose finest panel is ~ d.
 int level_for_distance(double d) {
-  return std::clamp(static_cast<int>(std::ceil(std::log2(pi / (2 * d + 1e-300)))), 0, max_phi_levels);
+  // ceil(log2(x)) from x's binary exponent: x = m 2^e with m in [1/2, 1) (a libm log2 per node
+  // was 6.5% of the bake).
+  int e;
+  const double m = std::frexp(pi / (2 * d + 1e-300), &e);
+  return std::clamp(m == 0.5 ? e - 1 : e, 0, max_phi_levels);
 }
 
 /// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a

@@ -36,6 +36,8 @@
 // branch-free with fixed_math's exp and log1p, so it vectorises.
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -105,11 +107,12 @@ std::vector<PhiRule> phi_rules(int n) {
 /// H = 0 at d = 2 asinh(sqrt(a / b)). The finest panel must be ~ d; a single panel serves d >= pi / 4.
 /// This is the level whose finest panel is ~ d.
 int level_for_distance(double d) {
-  // ceil(log2(x)) from x's binary exponent: x = m 2^e with m in [1/2, 1) (a libm log2 per node
-  // was 6.5% of the bake).
-  int e;
-  const double m = std::frexp(pi / (2 * d + 1e-300), &e);
-  return std::clamp(m == 0.5 ? e - 1 : e, 0, max_phi_levels);
+  // ceil(log2(x)) read off x's bits (x is normal: d is below ~100): x = (1 + f) 2^(E - 1023),
+  // so the ceiling is E - 1023, plus 1 unless x is a power of two (f = 0). A libm log2 per node
+  // was 6.5% of the bake, frexp 1.5%.
+  const uint64_t bits = std::bit_cast<uint64_t>(pi / (2 * d + 1e-300));
+  const int e = static_cast<int>(bits >> 52) - 1023 + ((bits & ((uint64_t{1} << 52) - 1)) != 0);
+  return std::clamp(e, 0, max_phi_levels);
 }
 
 /// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a
@@ -179,11 +182,11 @@ struct LightNode {
   double lambda = 0, lambda_error = 0;  ///< Lambda(mu_l) (gltf_fit, smith)
 };
 
-/// A roughness row: the Charlie width, its exponent and normalisation, both orders' mu_l nodes.
+/// A roughness row: the Charlie width, its exponent and normalisation, each order's mu_l nodes.
 struct Row {
   double r, half_k, norm;
   bool cone;
-  std::vector<Panel> panels;       ///< the same for both orders
+  std::vector<Panel> panels;       ///< the same for every order
   std::vector<LightNode> nodes[orders];  ///< panel by panel, n per panel
   int n[orders];
 };
@@ -333,7 +336,7 @@ std::vector<double> clamp_kinks(const Row& row, const ViewTerms& v) {
 }
 
 /// The rules a texel shares with its row: phi rules by grading level and the barycentric
-/// weights, for both orders, and the cone's grading.
+/// weights, for each order, and the cone's grading.
 struct TexelRules {
   std::vector<PhiRule> phi[orders];
   std::vector<double> bary[orders];

@@ -216,7 +216,7 @@ TEST_F(Robustness, SigtermStopsMonteCarloAndQuadratureBakesMidItem) {
       {"mc energy, uniform", columns + "kind = \"energy\"\n" + mc + "sampler = \"uniform\"\n"},
       {"mc g1, ndf", columns + "kind = \"g1\"\n" + mc + "sampler = \"ndf\"\n"},
       {"mc eavg, 2^24 samples a texel", "[[table]]\nname = \"t\"\nsize = [64]\nkind = \"eavg\"\nmethod = \"mc\"\nsamples = 16777216\n"},
-      {"sheen, finest level", rows + "kind = \"sheen\"\ntolerance = 1e-11\n"},  // sheen's production states 5.4e-11, finest 4.8e-13
+      {"sheen, finest level", rows + "kind = \"sheen\"\ntolerance = 1e-11\n"},  // sheen's production states 5.3e-11, finest 3.9e-13
       {"glass_eavg, one average per item", "[[table]]\nname = \"t\"\nsize = [64, 64]\nkind = \"glass_eavg\"\ntolerance = 1e-10\n"},
   };
   for (const auto& [what, recipe] : recipes) {

@@ -2,8 +2,8 @@
 // Google Benchmark cases for glass (kinds/glass.cpp): a 12 x 12 x 4 table (texel centres,
 // perceptual roughness, IOR 1 ... 3 entering, GGX, the Beta masking of refraction) at each level
 // of the ladder, on 1 thread, with ms per texel, the max true error against the same rule at 20
-// and 16 nodes per panel, the max stated estimate, their ratio, and the smallest estimate / true
-// error of any texel (>= 1: every estimate bounds its error).
+// nodes per panel, the max stated estimate, their ratio, the smallest estimate / true error of
+// any texel (>= 1: every estimate bounds its error) and the number of values it does not bound.
 #include <benchmark/benchmark.h>
 #include <oneapi/tbb/global_control.h>
 
@@ -41,7 +41,7 @@ const std::vector<double>& reference() {
       for (int y = 0; y < t.height(); ++y) {
         for (int x = 0; x < t.width(); ++x) {
           const double eta = glass_eta(s, t.axes[2].parameter_at(z));
-          const Estimate<2> e = glass_albedo_at_orders(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, 20, 16);
+          const Estimate<2> e = glass_albedo_at_order(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, 20);
           const size_t i = 3 * (x + t.width() * (y + size_t(t.height()) * z));
           out[i] = e.value[0], out[i + 1] = e.value[1], out[i + 2] = e.value[0] + e.value[1];
         }
@@ -64,10 +64,12 @@ void BM_GlassLadder(benchmark::State& state) {
     cpu_ms += 1e3 * double(std::clock() - start) / CLOCKS_PER_SEC;
   }
   double true_error = 0, estimate = 0, cover = INFINITY;
+  int unbounded = 0;
   for (size_t i = 0; i < t.values.size(); ++i) {
     const double e = std::abs(t.values[i] - ref[i]);
     true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[i]);
     if (e > 1e-15) cover = std::min(cover, t.error[i] / e);
+    unbounded += e > t.error[i];
   }
   state.SetLabel(std::string(name(level)));
   state.counters["cpu_ms_per_texel"] = cpu_ms / double(state.iterations()) / double(t.values.size() / 3);
@@ -75,6 +77,7 @@ void BM_GlassLadder(benchmark::State& state) {
   state.counters["estimate"] = estimate;
   state.counters["est_over_true"] = estimate / true_error;
   state.counters["min_texel_cover"] = cover;
+  state.counters["unbounded"] = unbounded;
 }
 BENCHMARK(BM_GlassLadder)->DenseRange(0, level_count - 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -20,6 +20,7 @@
 #include "kinds/glass.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
 #include "kinds/glass_masking.h"
+#include "kinds/glass_null_rules.h"
 #include "kinds/ior_keys.h"
 
 namespace brdfbake {
@@ -41,12 +43,9 @@ namespace {
 
 constexpr double eps = 0x1p-53;
 
-/// Gauss-Legendre nodes per panel (value, estimate) at each ladder level, draft ... fine.
-struct Orders {
-  int high, low;
-};
-constexpr PerLevel<Orders> glass_orders{{5, 3}, {6, 4}, {7, 5}, {8, 6}, {10, 8}, {14, 11}};
-Orders orders_at(Level level) { return glass_orders[level]; }
+/// Gauss-Legendre nodes per panel, in c and in psi, at each ladder level, draft ... finest.
+constexpr PerLevel<int> glass_orders{5, 6, 7, 8, 10, 14};
+int order_at(Level level) { return glass_orders[level]; }
 
 /// Everything one texel's integrand needs.
 struct Texel {
@@ -132,12 +131,15 @@ bool has_vector_refraction(const Texel& t) {
 /// vectorises (fixed_math keeps the bits of the scalar path at every width).
 BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double k, int n, const double* hz, const double* d,
                                                           double* out) {
-  const double mu = t.mu, eta = t.eta, alpha = t.alpha, log_gamma_v = t.log_gamma_v, lambda_v = t.mu_lambda_v / t.mu;
+  const double a2 = t.alpha * t.alpha, log_gamma_v = t.log_gamma_v, lambda_v = t.mu_lambda_v / t.mu;
+  const double tz0 = -t.mu / t.eta, over_mu = 1 / t.mu;
   for (int j = 0; j < n; ++j) {
-    const double tz = -mu / eta + k * hz[j];
+    const double tz = tz0 + k * hz[j];
     const bool below = tz < 0;  // else t is above the horizon: 0
     const double x = below ? -tz : 1;
-    const double g2_over_mu = glass_masking::beta_masking_given_v(log_gamma_v, lambda_v, ggx::mu_Lambda(x, alpha) / x) / mu;
+    // Lambda(t) = mu_Lambda(x) / x (ggx::mu_Lambda) with one division
+    const double a2_sin2 = a2 * sin2_of(x), lambda_t = a2_sin2 / (2 * x * (x + std::sqrt(x * x + a2_sin2)));
+    const double g2_over_mu = glass_masking::beta_masking_given_v(log_gamma_v, lambda_v, lambda_t) * over_mu;
     out[j] = below ? d[j] * g2_over_mu : 0;
   }
 }
@@ -275,11 +277,39 @@ void add_psi_nodes(const Texel& t, const Rule1D& gl, double c, double w, std::pa
 /// nothing here depends on eta (no total internal reflection, no refraction upwards), so one
 /// HalfVectorNodes serves a whole IOR column of a table.
 struct HalfVectorNodes {
+  int order = 0;                   ///< nodes per panel, in c and in psi
   Rule1D outer;
   std::vector<double> reflection;  ///< per outer node: 2 integral D G2_R / mu dpsi
+  std::vector<double> reflection_error;  ///< per outer node: its estimate (panel_sum)
   std::vector<int> begin;          ///< per outer node + 1: its first psi node (refraction)
   std::vector<double> hz, weight, d;
 };
+
+/// The safety factor of glass_null::panel_error: on the 12 x 12 x 4 table of bench/glass_bench.cpp
+/// and the texels of tests/tables/glass_estimate_test.cpp, measured against 20 nodes per panel.
+constexpr double null_safety = 1;
+
+/// A sum over panels and its error estimate, the sum of the panels' null-rule estimates (no
+/// cancellation between panels).
+struct PanelSum {
+  double value = 0, error = 0;
+};
+
+/// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node).
+PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count) {
+  const int n = rules.n;
+  PanelSum out;
+  for (int p = 0; p < count; p += n) {
+    glass_null::Coefficients c;
+    double sum = 0;
+    for (int j = 0; j < n; ++j) {
+      const double wf = w[p + j] * f[p + j];
+      sum += wf, c.add(rules, j, wf);
+    }
+    out.value += sum, out.error += glass_null::panel_error(c, n, null_safety);
+  }
+  return out;
+}
 
 /// The psi interval of the h at v.h = c that a refraction part integrates over: the smooth
 /// interface's visible normals, or those of transmission_range.
@@ -304,10 +334,12 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
+  n.order = gl.size();
   n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
-  n.reflection.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
+  n.reflection.clear(), n.reflection_error.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
+  const glass_null::NullRules& rules = glass_null::null_rules(n.order);
   thread_local Rule1D psi;
-  thread_local std::vector<double> hz, d;
+  thread_local std::vector<double> hz, d, integrand;
   for (int i = 0; i < n.outer.size(); ++i) {
     const double c = n.outer.x[i], w = std::sqrt(sin2_of(c));
     psi.x.clear(), psi.w.clear();
@@ -321,9 +353,11 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
       n.begin.push_back(static_cast<int>(n.hz.size()));
       continue;
     }
-    double sum = 0;
-    for (int j = 0; j < psi.size(); ++j) sum += psi.w[j] * (d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j])));
-    n.reflection.push_back(2 * sum);  // the mirror half psi < 0 alike
+    integrand.resize(psi.size());
+    for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
+    const PanelSum sum = panel_sum(rules, psi.w.data(), integrand.data(), psi.size());
+    n.reflection.push_back(2 * sum.value);  // the mirror half psi < 0 alike
+    n.reflection_error.push_back(2 * sum.error);
   }
 }
 
@@ -331,19 +365,24 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
 /// integral F(v.h) G1(v) D (v.h) / mu dh over the visible normals.
 enum class Part { reflection, transmission, smooth_loss };
 
-/// The part's integral over h at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1).
-double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
+/// The part's integral over h at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1),
+/// and its error estimate: the outer panels' null rules on the inner integrals, plus the inner
+/// integrals' own estimates.
+PanelSum part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
   const bool vector_refraction = part == Part::transmission && has_vector_refraction(t);
-  double sum = 0;
+  const glass_null::NullRules& rules = glass_null::null_rules(n.order);
+  thread_local std::vector<double> outer, integrand;
+  outer.resize(n.outer.size());
+  double inner_error = 0;
   for (int i = 0; i < n.outer.size(); ++i) {
     const double c = n.outer.x[i], f = fresnel::dielectric(c, t.eta);
-    double inner;
+    PanelSum inner;
+    double factor;
     if (part == Part::reflection) {
-      inner = f * n.reflection[i];
+      factor = f, inner = {n.reflection[i], n.reflection_error[i]};
     } else {
       const double k = dielectric::refraction_coefficient(c, t.eta);
       const int first = n.begin[i], count = n.begin[i + 1] - first;
-      thread_local std::vector<double> integrand;
       integrand.resize(std::max<size_t>(integrand.size(), count));
       if (vector_refraction) {
         ggx_beta_integrands(t, k, count, &n.hz[first], &n.d[first], integrand.data());
@@ -354,12 +393,15 @@ double part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
                                                     : d / (t.mu + t.mu_lambda_v);
         }
       }
-      double psi = 0;
-      for (int j = 0; j < count; ++j) psi += n.weight[first + j] * integrand[j];
-      inner = (part == Part::transmission ? 1 - f : f) * (2 * psi);
+      const PanelSum psi = panel_sum(rules, &n.weight[first], integrand.data(), count);
+      factor = part == Part::transmission ? 1 - f : f;
+      inner = {2 * psi.value, 2 * psi.error};
     }
-    sum += n.outer.w[i] * c * inner;
+    outer[i] = c * factor * inner.value;
+    inner_error += n.outer.w[i] * c * factor * inner.error;
   }
+  PanelSum sum = panel_sum(rules, n.outer.w.data(), outer.data(), n.outer.size());
+  sum.error += inner_error;
   return sum;
 }
 
@@ -377,38 +419,42 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
 
 namespace {
 
-/// The value orders' and the two estimate orders' nodes of both parts at one texel.
+/// The nodes of both parts at one texel: reflection at the value's order and two lower ones (its
+/// estimate), refraction at the value's order (its estimate from the null rules).
 struct TexelNodes {
-  HalfVectorNodes reflection[3], transmission[3];  ///< at orders high, low, low - 1
+  HalfVectorNodes reflection[3], transmission;
 };
 
-/// Fills `n` with the nodes of t at orders `o` (the estimate's too if `with_error`).
-void make_texel_nodes(const Texel& t, Orders o, bool with_error, TexelNodes& n) {
-  const int orders[3] = {o.high, o.low, o.low - 1};
-  for (int k = 0; k < (with_error ? 3 : 1); ++k) {
-    make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
-    make_half_vector_nodes(t, true, gauss_legendre(orders[k]), n.transmission[k]);
-  }
+/// The orders of the reflection's value and of its estimate's two lower rules.
+std::array<int, 3> reflection_orders(int order) { return {order, order - 2, order - 3}; }
+
+/// Fills `n` with the nodes of t at `order` nodes per panel.
+void make_texel_nodes(const Texel& t, int order, TexelNodes& n) {
+  const std::array<int, 3> orders = reflection_orders(order);
+  for (int k = 0; k < 3; ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
+  make_half_vector_nodes(t, true, gauss_legendre(order), n.transmission);
 }
 
-/// The albedo at t.eta on nodes made for it, with its error estimate if `with_error`.
-Estimate<2> albedo_on(const Texel& t, const TexelNodes& n, bool with_error) {
+/// The albedo at t.eta on nodes made for it, with its error estimate. Reflection's estimate is
+/// max |value - the same panels at two lower orders|: its G2 layer at grazing views (n.l ~ mu)
+/// has an error that changes sign with the order and that the null rules do not see (on the
+/// 12 x 12 x 4 table they fall short of it by up to 250x at production), while its nodes over h
+/// serve every eta of a column, so that the two lower orders cost little. Refraction's estimate
+/// is the null rules' (part_at_eta): its integrand, per eta, is where the time goes.
+Estimate<2> albedo_on(const Texel& t, const TexelNodes& n) {
   Estimate<2> e;
-  for (int part = 0; part < 2; ++part) {
-    // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
-    // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
-    // own sum of the visible normals is off by ~4e-12 at its finest level).
-    const Part p = part == 0 ? Part::reflection : t.smooth_refraction ? Part::smooth_loss : Part::transmission;
-    const HalfVectorNodes* nodes = part == 0 ? n.reflection : n.transmission;
-    const double high = part_at_eta(t, p, nodes[0]);
-    e.value[part] = p == Part::smooth_loss ? 1 - high : high;
-    if (!with_error) continue;
-    // Two lower orders, lest one of them agree with the value by chance (a sign change of its
-    // error): on 12^3 GGX tables against the finest level, |high - low| or |high - lower| alone
-    // fall short of the true error (by up to 15x) at a few texels of the cheaper levels.
-    const double low = part_at_eta(t, p, nodes[1]), lower = part_at_eta(t, p, nodes[2]);
-    e.error[part] = std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * e.value[part];
-  }
+  const PanelSum r[3] = {part_at_eta(t, Part::reflection, n.reflection[0]), part_at_eta(t, Part::reflection, n.reflection[1]),
+                         part_at_eta(t, Part::reflection, n.reflection[2])};
+  e.value[0] = r[0].value;
+  // Two lower orders, lest one of them agree with the value by chance (a sign change of its error).
+  e.error[0] = std::max(std::abs(r[0].value - r[1].value), std::abs(r[0].value - r[2].value)) + 256 * eps * e.value[0];
+  // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
+  // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
+  // own sum of the visible normals is off by ~4e-12 at its finest level).
+  const Part p = t.smooth_refraction ? Part::smooth_loss : Part::transmission;
+  const PanelSum sum = part_at_eta(t, p, n.transmission);
+  e.value[1] = p == Part::smooth_loss ? 1 - sum.value : sum.value;
+  e.error[1] = sum.error + 256 * eps * e.value[1];
   return e;
 }
 
@@ -418,11 +464,10 @@ Estimate<2> smooth_albedo(double mu, double eta) {
   return {{f, 1 - f}, {4 * eps, 4 * eps}};
 }
 
-/// glass_albedo at every eta of `etas` (one column of a table), without the error estimates
-/// (about half the work at the production level) unless `with_error`. The nodes of every
-/// eta >= 1 are the same, and made once.
+/// glass_albedo at every eta of `etas` (one column of a table) at `order` nodes per panel. The
+/// nodes of every eta >= 1 are the same, and made once.
 std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
-                                       Orders orders, bool with_error) {
+                                       int order) {
   std::vector<Estimate<2>> out;
   if (alpha == 0) {
     for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
@@ -434,12 +479,12 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      make_texel_nodes(t, orders, with_error, own);
-      out.push_back(albedo_on(t, own, with_error));
+      make_texel_nodes(t, order, own);
+      out.push_back(albedo_on(t, own));
       continue;
     }
-    if (!made) make_texel_nodes(t, orders, with_error, shared), made = true;
-    out.push_back(albedo_on(t, shared, with_error));
+    if (!made) make_texel_nodes(t, order, shared), made = true;
+    out.push_back(albedo_on(t, shared));
   }
   return out;
 }
@@ -447,11 +492,11 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
 }  // namespace
 
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
-  return albedo_column(model, mu, alpha, {eta}, orders_at(level), true)[0];
+  return albedo_column(model, mu, alpha, {eta}, order_at(level))[0];
 }
 
-Estimate<2> glass_albedo_at_orders(const GlassModel& model, double mu, double alpha, double eta, int high, int low) {
-  return albedo_column(model, mu, alpha, {eta}, {high, low}, true)[0];
+Estimate<2> glass_albedo_at_order(const GlassModel& model, double mu, double alpha, double eta, int order) {
+  return albedo_column(model, mu, alpha, {eta}, order)[0];
 }
 
 GlassModel glass_model(const Job& spec) {
@@ -479,14 +524,14 @@ void store(Table& t, size_t texel, const Estimate<2>& e) {
 }
 
 std::string rule_description(Level level) {
-  const Orders o = orders_at(level);
   return "deterministic quadrature over the microfacet normal h in double precision, polar "
          "coordinates about v (c = v.h, azimuth psi): Gauss-Legendre panels in c split at total "
          "internal reflection and where the horizons of the reflected and refracted directions "
          "appear (nodes clustered there), graded towards the NDF lobe at h = n; in psi panels "
-         "ending exactly at those horizons and graded towards psi = 0; value at " +
-         std::to_string(o.high) + " nodes per panel, error estimate = max |value - the same panels at " +
-         std::to_string(o.low) + " or " + std::to_string(o.low - 1) + " nodes| + rounding (level " + name(level) + ")";
+         "ending exactly at those horizons and graded towards psi = 0; " +
+         std::to_string(order_at(level)) + " nodes per panel; error estimate = the sum over panels of the decay of "
+         "their last four Legendre coefficients (null rules on the value's own nodes) carried to the rule's degree, "
+         "+ rounding (level " + name(level) + ")";
 }
 
 /// The refraction masking G2_T of a form, written out with its source.
@@ -552,15 +597,13 @@ std::vector<std::vector<int>> eta_groups(const std::vector<double>& etas) {
   return groups;
 }
 
-/// 2 integral E(mu) mu dmu of both parts at one outer order for every eta of `etas` (which share
-/// the rule's critical cosine); the inner estimates add up in the error (if `with_error`: the
-/// lower outer order needs only values).
-std::vector<Estimate<2>> average_at_order(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas,
-                                          Level level, bool with_error) {
+/// 2 integral E(mu) mu dmu of both parts on the mu rule `outer` for every eta of `etas` (which
+/// share the rule's critical cosine); the inner estimates add up in the error.
+std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas, int order) {
   std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
     throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
-    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, orders_at(level), with_error);
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, order);
     for (size_t k = 0; k < etas.size(); ++k) {
       for (int c = 0; c < 2; ++c) {
         sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
@@ -571,12 +614,15 @@ std::vector<Estimate<2>> average_at_order(const GlassModel& m, const Rule1D& out
   return sum;
 }
 
-/// E_avg of both parts at every eta of `etas` (one group of eta_groups).
+/// E_avg of both parts at every eta of `etas` (one group of eta_groups): the mu rule at the
+/// level's order, its estimate |the difference from the same panels at two nodes fewer| + the
+/// albedos' estimates (the null rules, tried on the mu rule, stated 1.6e-6 on the rows of
+/// glass_estimate_test where this states < 2e-7).
 std::vector<Estimate<2>> glass_averages(const GlassModel& m, double alpha, const std::vector<double>& etas, Level level) {
-  const Orders o = orders_at(level);
+  const int order = order_at(level);
   const double eta = etas.front();  // the critical cosine of all
-  const auto high = average_at_order(m, mu_rule(gauss_legendre(o.high), alpha, eta), alpha, etas, level, true);
-  const auto low = average_at_order(m, mu_rule(gauss_legendre(o.low), alpha, eta), alpha, etas, level, false);
+  const auto high = average_on(m, mu_rule(gauss_legendre(order), alpha, eta), alpha, etas, order);
+  const auto low = average_on(m, mu_rule(gauss_legendre(order - 2), alpha, eta), alpha, etas, order);
   std::vector<Estimate<2>> out(etas.size());
   for (size_t k = 0; k < etas.size(); ++k) {
     for (int c = 0; c < 2; ++c) {
@@ -605,7 +651,7 @@ Table bake_glass(const Job& spec, const ProgressFn& progress) {
   const Level level = spec.level();
   const std::vector<double> etas = etas_of(spec, t.axes[2]);
   parallel_items(nx * ny, [&](int i) {  // a column over the IOR axis: its texels share their nodes
-    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, orders_at(level), true);
+    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, order_at(level));
     for (size_t z = 0; z < etas.size(); ++z) store(t, i + z * layer, column[z]);
   }, progress);
   describe(t, spec, rule_description(level));
@@ -630,9 +676,9 @@ Table bake_glass_eavg(const Job& spec, const ProgressFn& progress) {
       for (size_t k = 0; k < group.size(); ++k) store(t, x + nx * size_t(group[k]), averages[k]);
     }
   }, progress);
-  const Orders o = orders_at(level);
   describe(t, spec, "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards mu = 0 and split "
-                    "at the critical cosine (" + std::to_string(o.high) + " and " + std::to_string(o.low) +
+                    "at the critical cosine (" + std::to_string(order_at(level)) +
+                    " and " + std::to_string(order_at(level) - 2) +
                     " nodes per panel; estimate = their difference + the inner estimates), E by " + rule_description(level));
   return t;
 }

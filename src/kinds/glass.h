@@ -32,9 +32,9 @@ struct GlassModel {
 /// Beckmann width alpha and relative IOR eta = n_t / n_i, by the quadrature of glass.cpp at ladder
 /// level `level`, with its error estimates.
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level);
-/// The same at `high` nodes per panel, its estimate from `low` and `low` - 1: the ladder's rule
-/// past its finest level, a reference for the estimates' tests.
-Estimate<2> glass_albedo_at_orders(const GlassModel& model, double mu, double alpha, double eta, int high, int low);
+/// The same at `order` (5 ... 24) nodes per panel: the ladder's rule past its finest level, a
+/// reference for the estimates' tests.
+Estimate<2> glass_albedo_at_order(const GlassModel& model, double mu, double alpha, double eta, int order);
 
 /// The interface a glass or glass_eavg spec asks for.
 GlassModel glass_model(const Job& spec);

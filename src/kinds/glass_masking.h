@@ -8,10 +8,10 @@
 namespace brdfbake::glass_masking {
 
 /// The Stirling series of ln Gamma(z) - ((z - 1/2) ln z - z + ln(2 pi) / 2), sum over k = 1 ... 7
-/// of B_2k / (2k (2k - 1) z^(2k - 1)) (Abramowitz & Stegun 6.1.40): for z >= 9 the first term
-/// left out, 3617 / (122400 z^15), is below 1.5e-16.
-inline double stirling_series(double z) {
-  const double r = 1 / z, r2 = r * r;
+/// of B_2k / (2k (2k - 1) z^(2k - 1)) (Abramowitz & Stegun 6.1.40), given r = 1 / z: for z >= 9
+/// the first term left out, 3617 / (122400 z^15), is below 1.5e-16.
+inline double stirling_series(double r) {
+  const double r2 = r * r;
   return r * (1.0 / 12 + r2 * (-1.0 / 360 + r2 * (1.0 / 1260 + r2 * (-1.0 / 1680 + r2 * (1.0 / 1188 + r2 * (-691.0 / 360360 + r2 / 156))))));
 }
 
@@ -19,13 +19,17 @@ inline double stirling_series(double z) {
 /// shifted by 8 (the recurrence Gamma(x + 1) = x Gamma(x), one log of the ratio of the two
 /// products, which stay finite below 2^90) into the range of stirling_series, and the difference
 /// of the Stirling terms written so that nothing large cancels: (z1 - 1/2) ln z1 - (z2 - 1/2) ln z2
-/// + d = -(z1 - 1/2) log1p(d / z1) - d ln z2 + d. Three of fixed_math's logs for two lgamma (glass's costliest piece).
+/// + d = -(z1 - 1/2) log1p(d / z1) - d ln z2 + d. Three of fixed_math's logs for two lgamma
+/// (glass's costliest piece), and one division: 1 / z1, 1 / z2 and 1 / den from 1 / (z1 z2 den)
+/// (den < 2^720, so the product stays finite).
 inline double log_gamma_ratio(double x, double d) {
   constexpr int shift = 8;
   double num = 1, den = 1;
   for (int j = 0; j < shift; ++j) num *= x + j, den *= x + d + j;
   const double z1 = x + shift, z2 = z1 + d;
-  return -(z1 - 0.5) * fixed::log1p(d / z1) - d * fixed::log(z2) + d + stirling_series(z1) - stirling_series(z2) - fixed::log(num / den);
+  const double z12 = z1 * z2, inverse = 1 / (z12 * den);
+  const double r1 = z2 * den * inverse, r2 = z1 * den * inverse, ratio = num * z12 * inverse;  // 1 / z1, 1 / z2, num / den
+  return -(z1 - 0.5) * fixed::log1p(d * r1) - d * fixed::log(z2) + d + stirling_series(r1) - stirling_series(r2) - fixed::log(ratio);
 }
 
 /// The height-correlated masking of refraction B(1 + Lambda_v, 1 + Lambda_t) (Heitz 2014 eq.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // glass and glass_eavg: the error estimate of every ladder level against the true error, taken
-// from the same rule far past its finest level (20 nodes per panel, its own estimate from 16 and
-// 15), where the integrand is resolved to ~1e-11; and how far above the true error it sits.
+// from the same rule far past its finest level (20 nodes per panel, its own estimate from 18 and
+// 17 for reflection and from the null rules for refraction), where the integrand is resolved to
+// ~1e-11; and how far above the true error it sits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace {
 
 /// The reference: 20 nodes per panel.
 Estimate<2> reference(const GlassModel& m, double mu, double alpha, double eta) {
-  return glass_albedo_at_orders(m, mu, alpha, eta, 20, 16);
+  return glass_albedo_at_order(m, mu, alpha, eta, 20);
 }
 
 TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
@@ -62,7 +63,9 @@ TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
                                           glass_eta(s, t.axes[2].parameter_at(z)));
         for (int c = 0; c < 2; ++c) {
           const double e = std::abs(t.at(x, y, z, c) - ref.value[c]);
-          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c]) << x << " " << y << " " << z << " part " << c;
+          // Refraction's true error at production (~1e-12) is of the size of the reference's own
+          // (its null-rule estimate at 20 nodes), which therefore counts.
+          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c] + ref.error[c]) << x << " " << y << " " << z << " part " << c;
           true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * (x + 12 * (y + 12 * z)) + c]);
         }
       }

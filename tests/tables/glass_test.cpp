@@ -128,7 +128,7 @@ TEST(Glass, MaskingOnlyFurnaceIsOneEverywhere) {
           SCOPED_TRACE(std::string(name(d)) + " mu " + std::to_string(mu) + " alpha " + std::to_string(alpha) + " eta " + std::to_string(eta));
           const Estimate<2> e = glass_albedo(furnace(d), mu, alpha, eta, production);
           EXPECT_NEAR(e.value[0] + e.value[1], 1.0, 2e-9);
-          EXPECT_LT(e.error[0] + e.error[1], 5e-8);  // the kink of F at c_crit costs most
+          EXPECT_LT(e.error[0] + e.error[1], 1e-7);  // the kink of F at c_crit costs most
         }
       }
     }

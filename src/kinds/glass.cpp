@@ -11,12 +11,19 @@
 // upwards), so a table's column over the IOR axis makes its nodes, D and the reflection's psi
 // integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
 // default model (GGX, the Beta masking) is one branch-free loop on fixed_math, vectorised.
-// The error estimate of each part is max |value - the same panels at two lower orders|: on a
-// 12 x 12 x 4 table against the rule at 20 nodes per panel it bounds the true error at every
-// texel of every level (bench/glass_bench.cpp, tests/tables/glass_estimate_test.cpp), 8x above
-// it at the production level and 60 - 16000x at the cheaper ones, whose true errors (1.6e-7 at
-// draft) it cannot see: the error of Gauss-Legendre panels at the grazing layer of G2 oscillates
-// in sign with the order, and sharper difference-based estimates failed to bound it there.
+// Error estimates. Refraction, integrated anew for every eta (~75% of a bake), is computed at
+// one order only: its estimate is the sum over panels (in psi per outer node, then in c) of the
+// decay of each panel's last four Legendre coefficients, from null rules on the value's own nodes
+// (glass_null_rules.h; Berntsen & Espelid 1991), carried to the rule's degree. Reflection, whose
+// psi integrals serve every eta of a column, keeps max |value - the same panels at two lower
+// orders|: the error of Gauss-Legendre panels at the grazing layer of its G2 (n.l ~ mu)
+// oscillates in sign with the order, which the coefficients do not show (the null rules fell
+// short of it by up to 250x at production). On a 12 x 12 x 4 table against the rule at 20 nodes
+// per panel (bench/glass_bench.cpp, tests/tables/glass_estimate_test.cpp) the estimate bounds
+// every value of the levels draft ... medium, all but one at fine and every value whose error
+// exceeds the 20-node rule's own (~1e-11) at production; 8.4x above the max true error at
+// production, 500 - 11000x at the cheaper ones (refraction's low coefficients decay slowly at
+// the NDF lobe before the rule's degree is reached: pessimistic there).
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -718,8 +725,10 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
 /// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
-constexpr PerLevel<double> glass_expected_error{2.7e-3, 9e-5, 2.7e-6, 2.3e-7, 2.3e-8, 8.1e-10};
-constexpr PerLevel<double> glass_eavg_expected_error{2.5e-3, 7.5e-5, 2.1e-6, 7.5e-8, 5e-10, 1e-11};
+/// glass' finest measured 4.1e-10; 8.1e-10 (the earlier rule's) is kept as the tolerance floor.
+/// glass_eavg's finest is the earlier rule's, not re-measured.
+constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 1.2e-5, 1.2e-6, 2.7e-8, 8.1e-10};
+constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.3e-7, 1.1e-7, 5.8e-10, 1e-11};
 
 }  // namespace
 

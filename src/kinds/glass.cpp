@@ -427,41 +427,75 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
 namespace {
 
 /// The nodes of both parts at one texel: reflection at the value's order and two lower ones (its
-/// estimate), refraction at the value's order (its estimate from the null rules).
+/// estimate), refraction at the value's order (its estimate from the null rules) and, made only
+/// for a smooth refraction's loss, at the two lower ones too.
 struct TexelNodes {
-  HalfVectorNodes reflection[3], transmission;
+  HalfVectorNodes reflection[3], transmission[3];
+  Texel refraction;  ///< the texel refraction's nodes were made for (refraction_texel)
+  int order = 0;
+  bool lower_transmission = false;  ///< transmission[1], [2] made
 };
 
-/// The orders of the reflection's value and of its estimate's two lower rules.
-std::array<int, 3> reflection_orders(int order) { return {order, order - 2, order - 3}; }
+/// The orders of a value and of its difference estimate's two lower rules.
+std::array<int, 3> difference_orders(int order) { return {order, order - 2, order - 3}; }
 
-/// Fills `n` with the nodes of t at `order` nodes per panel.
-void make_texel_nodes(const Texel& t, int order, TexelNodes& n) {
-  const std::array<int, 3> orders = reflection_orders(order);
-  for (int k = 0; k < 3; ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
-  make_half_vector_nodes(t, true, gauss_legendre(order), n.transmission);
+/// t with the layer of refraction's G2 for etas up to eta_max: for eta > 1, n.t = -mu / eta + k n.h
+/// reaches -mu / eta at the horizon n.h = 0 of h, so that Lambda(t) ~ alpha eta / (2 mu) there:
+/// the layer is eta times thinner than reflection's. Ungraded, it cost refraction 1.4e-7 at the
+/// production level at eta = 199 (Cycles' IOR axis), which the null rules did not see; graded,
+/// 3e-11 at draft.
+Texel refraction_texel(const Texel& t, double eta_max) {
+  Texel r = t;
+  r.layer = t.layer / std::max(eta_max, 1.0);
+  return r;
 }
 
-/// The albedo at t.eta on nodes made for it, with its error estimate. Reflection's estimate is
-/// max |value - the same panels at two lower orders|: its G2 layer at grazing views (n.l ~ mu)
-/// has an error that changes sign with the order and that the null rules do not see (on the
-/// 12 x 12 x 4 table they fall short of it by up to 250x at production), while its nodes over h
-/// serve every eta of a column, so that the two lower orders cost little. Refraction's estimate
-/// is the null rules' (part_at_eta): its integrand, per eta, is where the time goes.
-Estimate<2> albedo_on(const Texel& t, const TexelNodes& n) {
-  Estimate<2> e;
-  const PanelSum r[3] = {part_at_eta(t, Part::reflection, n.reflection[0]), part_at_eta(t, Part::reflection, n.reflection[1]),
-                         part_at_eta(t, Part::reflection, n.reflection[2])};
-  e.value[0] = r[0].value;
+/// Fills `n` with the nodes of t at `order` nodes per panel (not the lower orders of refraction),
+/// refraction's graded for the etas up to eta_max that share them.
+void make_texel_nodes(const Texel& t, int order, double eta_max, TexelNodes& n) {
+  const std::array<int, 3> orders = difference_orders(order);
+  for (int k = 0; k < 3; ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
+  n.refraction = refraction_texel(t, eta_max);
+  make_half_vector_nodes(n.refraction, true, gauss_legendre(order), n.transmission[0]);
+  n.order = order, n.lower_transmission = false;
+}
+
+/// A part's value and max |value - the same panels at two lower orders| (+ rounding).
+Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nodes)[3]) {
+  const double high = part_at_eta(t, part, nodes[0]).value;
+  const double low = part_at_eta(t, part, nodes[1]).value, lower = part_at_eta(t, part, nodes[2]).value;
   // Two lower orders, lest one of them agree with the value by chance (a sign change of its error).
-  e.error[0] = std::max(std::abs(r[0].value - r[1].value), std::abs(r[0].value - r[2].value)) + 256 * eps * e.value[0];
-  // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
-  // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
-  // own sum of the visible normals is off by ~4e-12 at its finest level).
-  const Part p = t.smooth_refraction ? Part::smooth_loss : Part::transmission;
-  const PanelSum sum = part_at_eta(t, p, n.transmission);
-  e.value[1] = p == Part::smooth_loss ? 1 - sum.value : sum.value;
-  e.error[1] = sum.error + 256 * eps * e.value[1];
+  return {{high}, {std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * std::abs(high)}};
+}
+
+/// The albedo at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1), with its error
+/// estimate. Reflection's estimate is max |value - the same panels at two lower orders|: its G2
+/// layer at grazing views (n.l ~ mu) has an error that changes sign with the order and that the
+/// null rules do not see (on the 12 x 12 x 4 table they fall short of it by up to 250x at
+/// production), while its nodes over h serve every eta of a column, so that the two lower orders
+/// cost little. So is a smooth refraction's loss, whose F(v.h) at |eta - 1| < 1e-4 rises from 0
+/// to 1 within c ~ sqrt(eta^2 - 1) of 0, which no panel resolves (the null rules missed it by
+/// 25x). Refraction's estimate is the null rules' (part_at_eta): its integrand, per eta, is where
+/// the time goes.
+Estimate<2> albedo_on(const Texel& t, TexelNodes& n) {
+  Estimate<2> e;
+  const Estimate<1> r = by_difference(t, Part::reflection, n.reflection);
+  e.value[0] = r.value[0], e.error[0] = r.error[0];
+  if (t.smooth_refraction) {
+    // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
+    // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
+    // own sum of the visible normals is off by ~4e-12 at its finest level).
+    if (!n.lower_transmission) {
+      const std::array<int, 3> orders = difference_orders(n.order);
+      for (int k = 1; k < 3; ++k) make_half_vector_nodes(n.refraction, true, gauss_legendre(orders[k]), n.transmission[k]);
+      n.lower_transmission = true;
+    }
+    const Estimate<1> loss = by_difference(t, Part::smooth_loss, n.transmission);
+    e.value[1] = 1 - loss.value[0], e.error[1] = loss.error[0];
+    return e;
+  }
+  const PanelSum sum = part_at_eta(t, Part::transmission, n.transmission[0]);
+  e.value[1] = sum.value, e.error[1] = sum.error + 256 * eps * sum.value;
   return e;
 }
 
@@ -483,14 +517,15 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
   // Per-thread: the nodes' memory is reused from column to column (no allocation once warm).
   thread_local TexelNodes shared, own;
   bool made = false;
+  const double eta_max = *std::max_element(etas.begin(), etas.end());
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      make_texel_nodes(t, order, own);
+      make_texel_nodes(t, order, eta, own);
       out.push_back(albedo_on(t, own));
       continue;
     }
-    if (!made) make_texel_nodes(t, order, shared), made = true;
+    if (!made) make_texel_nodes(t, order, eta_max, shared), made = true;
     out.push_back(albedo_on(t, shared));
   }
   return out;

@@ -70,6 +70,9 @@ struct Texel {
   /// (2 n.l) meets 1 + Lambda(v) ~ alpha / (2 mu) at n.l ~ mu (floored at 0.01: below, the layer
   /// costs more panels than its share of the albedo is worth).
   double layer;
+  /// The width of that layer in c, where the outer rule is graded towards the edges: layer, but
+  /// for refraction at eta > 1 (refraction_texel) layer / eta.
+  double c_layer;
 };
 
 /// The psi in [0, pi] up to which n.h = c mu + s w cos(psi) exceeds a: pi if it does at every
@@ -340,7 +343,7 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void normals_at(double base, double amplitude, 
 void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl, HalfVectorNodes& n) {
   const double lo = transmission ? t.c_crit : 0;
   const double lobe = (t.alpha * t.s + t.alpha * t.alpha) / 4;
-  const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.layer / 4);  // Beckmann's layer at z_floor
+  const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.c_layer / 4);  // Beckmann's layer at z_floor
   n.order = gl.size();
   n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
   n.reflection.clear(), n.reflection_error.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
@@ -419,7 +422,7 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
   const double mu_lambda_v = mu_Lambda(model.distribution, mu, alpha);
   const bool smooth = std::abs(eta - 1) < model.smooth_refraction_within;
   return {model, mu, s, std::atan2(s, mu), alpha, eta, dielectric::critical_cos(eta), smooth,
-          mu_lambda_v, mu > 0 ? dielectric::log_gamma(1 + mu_lambda_v / mu) : INFINITY, z_floor, std::max(mu, 0.01)};
+          mu_lambda_v, mu > 0 ? dielectric::log_gamma(1 + mu_lambda_v / mu) : INFINITY, z_floor, std::max(mu, 0.01), std::max(mu, 0.01)};
 }
 
 }  // namespace
@@ -441,12 +444,12 @@ std::array<int, 3> difference_orders(int order) { return {order, order - 2, orde
 
 /// t with the layer of refraction's G2 for etas up to eta_max: for eta > 1, n.t = -mu / eta + k n.h
 /// reaches -mu / eta at the horizon n.h = 0 of h, so that Lambda(t) ~ alpha eta / (2 mu) there:
-/// the layer is eta times thinner than reflection's. Ungraded, it cost refraction 1.4e-7 at the
-/// production level at eta = 199 (Cycles' IOR axis), which the null rules did not see; graded,
-/// 3e-11 at draft.
+/// the layer is eta times thinner than reflection's. Ungraded in c, it cost refraction 1.4e-7 at
+/// the production level at eta = 199 (Cycles' IOR axis), which the null rules did not see; graded,
+/// 3e-11 at draft (in psi the reflection's grading suffices: grading it too cost 4% for nothing).
 Texel refraction_texel(const Texel& t, double eta_max) {
   Texel r = t;
-  r.layer = t.layer / std::max(eta_max, 1.0);
+  r.c_layer = t.layer / std::max(eta_max, 1.0);
   return r;
 }
 

@@ -3,7 +3,8 @@
 // perceptual roughness, IOR 1 ... 3 entering, GGX, the Beta masking of refraction) at each level
 // of the ladder, on 1 thread, with ms per texel, the max true error against the same rule at 20
 // nodes per panel, the max stated estimate, their ratio, the smallest estimate / true error of
-// any texel (>= 1: every estimate bounds its error) and the number of values it does not bound.
+// any texel (>= 1: every estimate bounds its error) and the number of values it does not bound
+// beyond the reference's own estimate.
 #include <benchmark/benchmark.h>
 #include <oneapi/tbb/global_control.h>
 
@@ -31,19 +32,24 @@ Job ladder_spec(Level level) {
   return s;
 }
 
-/// The reference of every value of the ladder's table, computed once.
-const std::vector<double>& reference() {
-  static const std::vector<double> r = [] {
+/// The reference of every value of the ladder's table and its own estimate, computed once.
+struct Reference {
+  std::vector<double> value, error;
+};
+
+const Reference& reference() {
+  static const Reference r = [] {
     const Job s = ladder_spec(Level::draft);
     const Table t = bake(s);
-    std::vector<double> out(t.values.size());
+    Reference out{std::vector<double>(t.values.size()), std::vector<double>(t.values.size())};
     for (int z = 0; z < t.depth(); ++z) {
       for (int y = 0; y < t.height(); ++y) {
         for (int x = 0; x < t.width(); ++x) {
           const double eta = glass_eta(s, t.axes[2].parameter_at(z));
           const Estimate<2> e = glass_albedo_at_order(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y), eta, 20);
           const size_t i = 3 * (x + t.width() * (y + size_t(t.height()) * z));
-          out[i] = e.value[0], out[i + 1] = e.value[1], out[i + 2] = e.value[0] + e.value[1];
+          out.value[i] = e.value[0], out.value[i + 1] = e.value[1], out.value[i + 2] = e.value[0] + e.value[1];
+          out.error[i] = e.error[0], out.error[i + 1] = e.error[1], out.error[i + 2] = e.error[0] + e.error[1];
         }
       }
     }
@@ -54,7 +60,7 @@ const std::vector<double>& reference() {
 
 void BM_GlassLadder(benchmark::State& state) {
   const Level level = all_levels[state.range(0)];
-  const std::vector<double>& ref = reference();
+  const Reference& ref = reference();
   const oneapi::tbb::global_control one_thread(oneapi::tbb::global_control::max_allowed_parallelism, 1);
   Table t;
   double cpu_ms = 0;
@@ -66,10 +72,10 @@ void BM_GlassLadder(benchmark::State& state) {
   double true_error = 0, estimate = 0, cover = INFINITY;
   int unbounded = 0;
   for (size_t i = 0; i < t.values.size(); ++i) {
-    const double e = std::abs(t.values[i] - ref[i]);
+    const double e = std::abs(t.values[i] - ref.value[i]);
     true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[i]);
     if (e > 1e-15) cover = std::min(cover, t.error[i] / e);
-    unbounded += e > t.error[i];
+    unbounded += e > t.error[i] + ref.error[i];  // the reference's own estimate counts
   }
   state.SetLabel(std::string(name(level)));
   state.counters["cpu_ms_per_texel"] = cpu_ms / double(state.iterations()) / double(t.values.size() / 3);

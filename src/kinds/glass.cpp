@@ -18,12 +18,13 @@
 // psi integrals serve every eta of a column, keeps max |value - the same panels at two lower
 // orders|: the error of Gauss-Legendre panels at the grazing layer of its G2 (n.l ~ mu)
 // oscillates in sign with the order, which the coefficients do not show (the null rules fell
-// short of it by up to 250x at production). On a 12 x 12 x 4 table against the rule at 20 nodes
-// per panel (bench/glass_bench.cpp, tests/tables/glass_estimate_test.cpp) the estimate bounds
-// every value of the levels draft ... medium, all but one at fine and every value whose error
-// exceeds the 20-node rule's own (~1e-11) at production; 8.4x above the max true error at
-// production, 500 - 11000x at the cheaper ones (refraction's low coefficients decay slowly at
-// the NDF lobe before the rule's degree is reached: pessimistic there).
+// short of it by up to 250x at production); so does a smooth refraction's loss (albedo_on). On
+// a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
+// tests/tables/glass_estimate_test.cpp) the estimate bounds every value of every level but
+// finest beyond the 20-node rule's own estimate; the max estimate is 8.4x the max true error at
+// production, 98x at fine, 160x at medium and 1100 - 11000x at coarse and draft, whose
+// reflection estimate comes from 3 - 4 nodes per panel and whose refraction coefficients decay
+// slowly at the NDF lobe and at the clustered edges before the rule's degree is reached.
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -574,9 +575,11 @@ std::string rule_description(Level level) {
          "internal reflection and where the horizons of the reflected and refracted directions "
          "appear (nodes clustered there), graded towards the NDF lobe at h = n; in psi panels "
          "ending exactly at those horizons and graded towards psi = 0; " +
-         std::to_string(order_at(level)) + " nodes per panel; error estimate = the sum over panels of the decay of "
-         "their last four Legendre coefficients (null rules on the value's own nodes) carried to the rule's degree, "
-         "+ rounding (level " + name(level) + ")";
+         std::to_string(order_at(level)) + " nodes per panel; error estimate of reflection (and of a smooth "
+         "refraction's loss) = max |value - the same panels at " + std::to_string(order_at(level) - 2) + " or " +
+         std::to_string(order_at(level) - 3) + " nodes|, of refraction = the sum over panels of the decay of their last "
+         "four Legendre coefficients (null rules on the value's own nodes) carried to the rule's degree; + rounding "
+         "(level " + name(level) + ")";
 }
 
 /// The refraction masking G2_T of a form, written out with its source.

@@ -32,13 +32,16 @@ TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
   for (const GlassModel& m : models) {
     for (const double mu : {0.03, 0.3, 0.85}) {
       for (const double alpha : {0.04, 0.3, 0.9}) {
-        for (const double eta : {1.5, 1 / 1.5}) {
+        for (const double eta : {1.5, 1 / 1.5, 99.5}) {  // 99.5: Cycles' IOR axis at z = 0.99
           const Estimate<2> ref = reference(m, mu, alpha, eta);
           for (const Level level : all_levels) {
             const Estimate<2> e = glass_albedo(m, mu, alpha, eta, level);
             for (int c = 0; c < 2; ++c) {
-              // The reference's own error counts only at the finest level, whose error is of its size.
-              const double slack = level == Level::finest ? ref.error[c] : 0;
+              // The reference's own error counts: its estimate, and 1e-12, the most its values at
+              // 20 and 24 nodes per panel differ by on these texels' neighbours (refraction at
+              // alpha = 0.0017), which only levels of that error (fine at eta = 99.5: 7.9e-13,
+              // finest) can notice.
+              const double slack = ref.error[c] + 1e-12;
               EXPECT_LE(std::abs(e.value[c] - ref.value[c]), e.error[c] + slack)
                   << name(level) << " " << name(m.distribution) << " mu " << mu << " alpha " << alpha << " eta " << eta << " part " << c;
             }

@@ -768,8 +768,8 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
 /// glass' finest measured 4.1e-10; 8.1e-10 (the earlier rule's) is kept as the tolerance floor.
 /// glass_eavg's finest is the earlier rule's, not re-measured.
-constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 1.2e-5, 1.2e-6, 2.7e-8, 8.1e-10};
-constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.3e-7, 1.1e-7, 5.8e-10, 1e-11};
+constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 2.1e-6, 6.6e-7, 2.4e-8, 8.1e-10};
+constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 6.9e-8, 6.4e-10, 1e-11};
 
 }  // namespace
 

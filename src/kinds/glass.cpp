@@ -438,6 +438,7 @@ struct TexelNodes {
   Texel refraction;  ///< the texel refraction's nodes were made for (refraction_texel)
   int order = 0;
   bool lower_transmission = false;  ///< transmission[1], [2] made
+  bool with_error = true;  ///< reflection[1], [2] made: albedo_on estimates the error
 };
 
 /// The orders of a value and of its difference estimate's two lower rules.
@@ -455,18 +456,20 @@ Texel refraction_texel(const Texel& t, double eta_max) {
 }
 
 /// Fills `n` with the nodes of t at `order` nodes per panel (not the lower orders of refraction),
-/// refraction's graded for the etas up to eta_max that share them.
-void make_texel_nodes(const Texel& t, int order, double eta_max, TexelNodes& n) {
+/// refraction's graded for the etas up to eta_max that share them; reflection's lower orders
+/// only `with_error`.
+void make_texel_nodes(const Texel& t, int order, double eta_max, bool with_error, TexelNodes& n) {
   const std::array<int, 3> orders = difference_orders(order);
-  for (int k = 0; k < 3; ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
+  for (int k = 0; k < (with_error ? 3 : 1); ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
   n.refraction = refraction_texel(t, eta_max);
   make_half_vector_nodes(n.refraction, true, gauss_legendre(order), n.transmission[0]);
-  n.order = order, n.lower_transmission = false;
+  n.order = order, n.lower_transmission = false, n.with_error = with_error;
 }
 
-/// A part's value and max |value - the same panels at two lower orders| (+ rounding).
-Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nodes)[3]) {
+/// A part's value and, `with_error`, max |value - the same panels at two lower orders| (+ rounding).
+Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nodes)[3], bool with_error) {
   const double high = part_at_eta(t, part, nodes[0]).value;
+  if (!with_error) return {{high}, {0}};
   const double low = part_at_eta(t, part, nodes[1]).value, lower = part_at_eta(t, part, nodes[2]).value;
   // Two lower orders, lest one of them agree with the value by chance (a sign change of its error).
   return {{high}, {std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * std::abs(high)}};
@@ -480,21 +483,21 @@ Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nod
 /// cost little. So is a smooth refraction's loss, whose F(v.h) at |eta - 1| < 1e-4 rises from 0
 /// to 1 within c ~ sqrt(eta^2 - 1) of 0, which no panel resolves (the null rules missed it by
 /// 25x). Refraction's estimate is the null rules' (part_at_eta): its integrand, per eta, is where
-/// the time goes.
+/// the time goes. Without n.with_error, reflection's and a smooth loss's errors are 0.
 Estimate<2> albedo_on(const Texel& t, TexelNodes& n) {
   Estimate<2> e;
-  const Estimate<1> r = by_difference(t, Part::reflection, n.reflection);
+  const Estimate<1> r = by_difference(t, Part::reflection, n.reflection, n.with_error);
   e.value[0] = r.value[0], e.error[0] = r.error[0];
   if (t.smooth_refraction) {
     // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
     // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
     // own sum of the visible normals is off by ~4e-12 at its finest level).
-    if (!n.lower_transmission) {
+    if (n.with_error && !n.lower_transmission) {
       const std::array<int, 3> orders = difference_orders(n.order);
       for (int k = 1; k < 3; ++k) make_half_vector_nodes(n.refraction, true, gauss_legendre(orders[k]), n.transmission[k]);
       n.lower_transmission = true;
     }
-    const Estimate<1> loss = by_difference(t, Part::smooth_loss, n.transmission);
+    const Estimate<1> loss = by_difference(t, Part::smooth_loss, n.transmission, n.with_error);
     e.value[1] = 1 - loss.value[0], e.error[1] = loss.error[0];
     return e;
   }
@@ -509,10 +512,11 @@ Estimate<2> smooth_albedo(double mu, double eta) {
   return {{f, 1 - f}, {4 * eps, 4 * eps}};
 }
 
-/// glass_albedo at every eta of `etas` (one column of a table) at `order` nodes per panel. The
-/// nodes of every eta >= 1 are the same, and made once.
+/// glass_albedo at every eta of `etas` (one column of a table) at `order` nodes per panel, the
+/// estimates of reflection complete only `with_error` (glass_eavg's lower outer order needs only
+/// values). The nodes of every eta >= 1 are the same, and made once.
 std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
-                                       int order) {
+                                       int order, bool with_error = true) {
   std::vector<Estimate<2>> out;
   if (alpha == 0) {
     for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
@@ -525,11 +529,11 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      make_texel_nodes(t, order, eta, own);
+      make_texel_nodes(t, order, eta, with_error, own);
       out.push_back(albedo_on(t, own));
       continue;
     }
-    if (!made) make_texel_nodes(t, order, eta_max, shared), made = true;
+    if (!made) make_texel_nodes(t, order, eta_max, with_error, shared), made = true;
     out.push_back(albedo_on(t, shared));
   }
   return out;
@@ -646,12 +650,14 @@ std::vector<std::vector<int>> eta_groups(const std::vector<double>& etas) {
 }
 
 /// 2 integral E(mu) mu dmu of both parts on the mu rule `outer` for every eta of `etas` (which
-/// share the rule's critical cosine); the inner estimates add up in the error.
-std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas, int order) {
+/// share the rule's critical cosine); the inner estimates add up in the error (complete only
+/// `with_error`: the lower outer order needs only values).
+std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas, int order,
+                                    bool with_error) {
   std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
     throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
-    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, order);
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, order, with_error);
     for (size_t k = 0; k < etas.size(); ++k) {
       for (int c = 0; c < 2; ++c) {
         sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
@@ -669,8 +675,8 @@ std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, do
 std::vector<Estimate<2>> glass_averages(const GlassModel& m, double alpha, const std::vector<double>& etas, Level level) {
   const int order = order_at(level);
   const double eta = etas.front();  // the critical cosine of all
-  const auto high = average_on(m, mu_rule(gauss_legendre(order), alpha, eta), alpha, etas, order);
-  const auto low = average_on(m, mu_rule(gauss_legendre(order - 2), alpha, eta), alpha, etas, order);
+  const auto high = average_on(m, mu_rule(gauss_legendre(order), alpha, eta), alpha, etas, order, true);
+  const auto low = average_on(m, mu_rule(gauss_legendre(order - 2), alpha, eta), alpha, etas, order, false);
   std::vector<Estimate<2>> out(etas.size());
   for (size_t k = 0; k < etas.size(); ++k) {
     for (int c = 0; c < 2; ++c) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // glass and glass_eavg: the error estimate of every ladder level against the true error, taken
-// from the same rule far past its finest level (20 nodes per panel, its own estimate from 16 and
-// 15), where the integrand is resolved to ~1e-11; and how far above the true error it sits.
+// from the same rule far past its finest level (20 nodes per panel, its own estimate from 18 and
+// 17 for reflection and from the null rules for refraction), where the integrand is resolved to
+// ~1e-11; and how far above the true error it sits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace {
 
 /// The reference: 20 nodes per panel.
 Estimate<2> reference(const GlassModel& m, double mu, double alpha, double eta) {
-  return glass_albedo_at_orders(m, mu, alpha, eta, 20, 16);
+  return glass_albedo_at_order(m, mu, alpha, eta, 20);
 }
 
 TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
@@ -31,13 +32,16 @@ TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
   for (const GlassModel& m : models) {
     for (const double mu : {0.03, 0.3, 0.85}) {
       for (const double alpha : {0.04, 0.3, 0.9}) {
-        for (const double eta : {1.5, 1 / 1.5}) {
+        for (const double eta : {1.5, 1 / 1.5, 99.5}) {  // 99.5: Cycles' IOR axis at z = 0.99
           const Estimate<2> ref = reference(m, mu, alpha, eta);
           for (const Level level : all_levels) {
             const Estimate<2> e = glass_albedo(m, mu, alpha, eta, level);
             for (int c = 0; c < 2; ++c) {
-              // The reference's own error counts only at the finest level, whose error is of its size.
-              const double slack = level == Level::finest ? ref.error[c] : 0;
+              // The reference's own error counts: its estimate, and 1e-12, the most its values at
+              // 20 and 24 nodes per panel differ by on these texels' neighbours (refraction at
+              // alpha = 0.0017), which only levels of that error (fine at eta = 99.5: 7.9e-13,
+              // finest) can notice.
+              const double slack = ref.error[c] + 1e-12;
               EXPECT_LE(std::abs(e.value[c] - ref.value[c]), e.error[c] + slack)
                   << name(level) << " " << name(m.distribution) << " mu " << mu << " alpha " << alpha << " eta " << eta << " part " << c;
             }
@@ -62,7 +66,9 @@ TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
                                           glass_eta(s, t.axes[2].parameter_at(z)));
         for (int c = 0; c < 2; ++c) {
           const double e = std::abs(t.at(x, y, z, c) - ref.value[c]);
-          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c]) << x << " " << y << " " << z << " part " << c;
+          // Refraction's true error at production (~1e-12) is of the size of the reference's own
+          // (its null-rule estimate at 20 nodes), which therefore counts.
+          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c] + ref.error[c]) << x << " " << y << " " << z << " part " << c;
           true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * (x + 12 * (y + 12 * z)) + c]);
         }
       }

@@ -30,22 +30,18 @@ struct NullRules {
   std::array<std::array<double, max_order>, count> factor{};
 };
 
-/// Legendre's recurrence (m + 1) P_{m+1} = (2m + 1) x P_m - m P_{m-1} at the nodes of
-/// gauss_legendre(n). Below n = 5 the factors are 0: no estimate (a panel_error of 0).
+/// The factors at the nodes of gauss_legendre(n), from gauss_legendre.h's legendre(). Below
+/// n = 5 they are 0: no estimate (a panel_error of 0).
 inline NullRules make_null_rules(int n) {
   NullRules r;
   r.n = n;
   if (n <= count) return r;
   const Rule1D& gl = gauss_legendre(n);
   for (int j = 0; j < n; ++j) {
-    const double x = 2 * gl.x[j] - 1;
-    double p0 = 1, p1 = x;
-    for (int m = 1; m < n - 1; ++m) {
-      const double p2 = ((2 * m + 1) * x * p1 - m * p0) / (m + 1);
-      p0 = p1, p1 = p2;
-      if (m + 1 >= n - count) r.factor[n - 1 - (m + 1)][j] = (2 * (m + 1) + 1) * p1;
+    for (int k = 0; k < count; ++k) {
+      const int m = n - 1 - k;
+      r.factor[k][j] = (2 * m + 1) * legendre(m, 2 * gl.x[j] - 1);
     }
-    if (n == count + 1) r.factor[count - 1][j] = 3 * x;  // m = 1
   }
   return r;
 }

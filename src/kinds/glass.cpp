@@ -396,7 +396,7 @@ PanelSum part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
       const int first = n.begin[i], count = n.begin[i + 1] - first;
       integrand.resize(std::max<size_t>(integrand.size(), count));
       if (vector_refraction) {
-        ggx_beta_integrands(t, k, count, &n.hz[first], &n.d[first], integrand.data());
+        ggx_beta_integrands(t, k, count, n.hz.data() + first, n.d.data() + first, integrand.data());
       } else {
         for (int j = 0; j < count; ++j) {
           const double d = n.d[first + j];
@@ -404,7 +404,7 @@ PanelSum part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
                                                     : d / (t.mu + t.mu_lambda_v);
         }
       }
-      const PanelSum psi = panel_sum(rules, &n.weight[first], integrand.data(), count);
+      const PanelSum psi = panel_sum(rules, n.weight.data() + first, integrand.data(), count);
       factor = part == Part::transmission ? 1 - f : f;
       inner = {2 * psi.value, 2 * psi.error};
     }

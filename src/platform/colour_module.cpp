@@ -9,15 +9,12 @@ namespace brdfbake {
 namespace {
 
 constexpr ModuleSpec spec{"libbrdfbake_ocio.so", "BRDFBAKE_COLOUR_MODULE", BRDFBAKE_BUILD_COLOUR_MODULE,
-                          BRDFBAKE_COLOUR_MODULE_SYMBOL, BRDFBAKE_COLOUR_MODULE_ABI};
+                          BRDFBAKE_COLOUR_MODULE_SYMBOL, BRDFBAKE_COLOUR_MODULE_ABI, "OpenColorIO", "libopencolorio-dev"};
 
 }  // namespace
 
 const brdfbake_colour_module& colour_module(const std::string& needed_for) {
-  const auto& l = loaded_module<brdfbake_colour_module>(spec);
-  if (l.table) return *l.table;
-  throw OutputError(needed_for + " needs brdfbake's OpenColorIO module, which is not available (" + l.problem +
-                    "): install OpenColorIO (apt install libopencolorio-dev) and rebuild brdfbake");
+  return required_module<brdfbake_colour_module, OutputError>(spec, needed_for);
 }
 
 }  // namespace brdfbake

@@ -15,12 +15,6 @@ namespace brdfbake {
 /// names it, what was tried and what to install.
 const brdfbake_image_module& image_module(const std::string& needed_for);
 
-/// Whether image_module() would succeed (loads the module if it can).
-bool image_module_available();
-
-/// The path the module would be loaded from, or "" when there is none; loads nothing.
-std::string image_module_path();
-
 [[noreturn]] void throw_module_error(const std::string& what, const char* message);
 
 /// Calls a module function f(args..., error, error_size) and throws UserError("what: message")

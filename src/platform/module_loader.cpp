@@ -61,11 +61,4 @@ ModuleEntry find_module_entry(const ModuleSpec& spec) {
   return e;
 }
 
-std::string module_path(const ModuleSpec& spec) {
-  for (const std::string& path : candidates(spec)) {
-    if (is_file(path)) return path;
-  }
-  return "";
-}
-
 }  // namespace brdfbake

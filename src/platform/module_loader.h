@@ -14,16 +14,21 @@
 
 #include <string>
 
+#include "brdfbake/errors.h"
+
 namespace brdfbake {
 
 /// One module: its file name, the variable that overrides where it is, its build-tree path, the
-/// exported function returning its table, and the interface version that table must start with.
+/// exported function returning its table, the interface version that table must start with, and
+/// for the message when it is missing the library it wraps and the Debian package to install.
 struct ModuleSpec {
   const char* file;
   const char* env_variable;
   const char* build_path;
   const char* entry_symbol;
   int abi;
+  const char* library;
+  const char* package;
 };
 
 /// A module's table (nullptr if there is none) and, if none, why: what was tried.
@@ -64,7 +69,14 @@ const LoadedModule<Table>& loaded_module(const ModuleSpec& spec) {
   return l;
 }
 
-/// The path the module would be loaded from, or "" when there is none; loads nothing.
-std::string module_path(const ModuleSpec& spec);
+/// The module's table, loaded on the first call, or Error (exit 2) naming what needed it
+/// (`needed_for`), what was tried and what to install.
+template <class Table, class Error = UserError>
+const Table& required_module(const ModuleSpec& spec, const std::string& needed_for) {
+  const LoadedModule<Table>& l = loaded_module<Table>(spec);
+  if (l.table) return *l.table;
+  throw Error(needed_for + " needs brdfbake's " + spec.library + " module, which is not available (" + l.problem +
+              "): install " + spec.library + " (apt install " + spec.package + ") and rebuild brdfbake");
+}
 
 }  // namespace brdfbake

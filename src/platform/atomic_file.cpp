@@ -68,13 +68,21 @@ std::string creation_problem(const std::string& dir, int error) {
 
 thread_local OutputBatch* current_batch = nullptr;
 
+/// Whether `st` is the temporary `p` as it was written: not replaced by another file, or by a
+/// link, since.
+bool is_written_temporary(const struct stat& st, const OutputBatch::Pending& p) {
+  return S_ISREG(st.st_mode) && st.st_dev == p.device && st.st_ino == p.inode;
+}
+
+OutputError temporary_replaced(const OutputBatch::Pending& p) {
+  return OutputError("cannot write " + p.target + ": its temporary " + p.temp + " was replaced or removed during the bake");
+}
+
 /// Renames `p`'s temporary over its target, if the temporary is still the file that was written
-/// (not replaced by another, or by a link, since) and the target may be replaced.
+/// and the target may be replaced.
 void rename_into_place(const OutputBatch::Pending& p) {
   struct stat st {};
-  if (lstat(p.temp.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_dev != p.device || st.st_ino != p.inode) {
-    throw OutputError("cannot write " + p.target + ": its temporary " + p.temp + " was replaced or removed during the bake");
-  }
+  if (lstat(p.temp.c_str(), &st) != 0 || !is_written_temporary(st, p)) throw temporary_replaced(p);
   check_replaceable(p.target);
   if (std::rename(p.temp.c_str(), p.target.c_str()) != 0) {
     throw OutputError("cannot write " + p.target + ": " + std::strerror(errno));
@@ -96,30 +104,26 @@ void start_writeback(int fd) {
   sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
 }
 
-/// fsync()s a batch's temporary, opened again without following a link and checked to be the file
-/// that was written; false with errno set if it cannot be (then nothing is renamed).
-bool synced_temporary(const OutputBatch::Pending& p) {
-  const int fd = open(p.temp.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0 && (errno == ENOENT || errno == ELOOP)) errno = ESTALE;  // removed, or a link now
-  if (fd < 0) return false;
+/// fsync()s a batch's temporary, opened again without following a link and checked to be the
+/// file that was written; throws OutputError if it cannot be (then nothing is renamed).
+void sync_temporary(const OutputBatch::Pending& p) {
+  // O_NONBLOCK: a FIFO planted in its place must not hang the open (it then fails the check).
+  const int fd = open(p.temp.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0 && (errno == ENOENT || errno == ELOOP)) throw temporary_replaced(p);  // removed, or a link now
+  if (fd < 0) throw OutputError("cannot write " + p.target + ": " + std::strerror(errno));
   struct stat st {};
-  const bool same = fstat(fd, &st) == 0 && st.st_dev == p.device && st.st_ino == p.inode;
+  const bool same = fstat(fd, &st) == 0 && is_written_temporary(st, p);
   const bool ok = same && synced(fd);
-  const int error = same ? errno : ESTALE;
+  const int error = errno;
   close(fd);
-  errno = error;
-  return ok;
+  if (!same) throw temporary_replaced(p);
+  if (!ok) throw OutputError("cannot write " + p.target + ": " + std::strerror(error));
 }
 
 /// Every temporary of a batch on disk before any of them is renamed: a power loss cannot leave an
 /// empty file under a target's name.
 void sync_temporaries(const std::vector<OutputBatch::Pending>& files) {
-  for (const OutputBatch::Pending& p : files) {
-    if (!synced_temporary(p)) {
-      throw OutputError("cannot write " + p.target + ": " +
-                        (errno == ESTALE ? "its temporary " + p.temp + " was replaced or removed during the bake" : std::strerror(errno)));
-    }
-  }
+  for (const OutputBatch::Pending& p : files) sync_temporary(p);
 }
 
 /// Makes the renames in `dir` durable: without it a power loss may keep the old names (or, on some
@@ -215,11 +219,13 @@ void AtomicFile::commit() {
   // On disk before its name is: a power loss cannot leave an empty file under the target's name.
   // In a batch, the fsync waits for the batch's commit (sync_temporaries), which makes every file
   // durable before the first rename.
+  const auto failed = [&] { return OutputError("cannot write " + target_ + ": " + std::strerror(errno)); };
   if (current_batch) start_writeback(fd_);
-  if ((!current_batch && !synced(fd_)) || fstat(fd_, &st) != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
+  else if (!synced(fd_)) throw failed();
+  if (fstat(fd_, &st) != 0) throw failed();
   const int closed = close(fd_);
   fd_ = -1;
-  if (closed != 0) throw OutputError("cannot write " + target_ + ": " + std::strerror(errno));
+  if (closed != 0) throw failed();
   const OutputBatch::Pending p{temp_, target_, st.st_dev, st.st_ino};
   if (current_batch) {
     current_batch->pending_.push_back(p);  // synced, checked and renamed by its commit()

@@ -291,7 +291,6 @@ struct HalfVectorNodes {
   int order = 0;                   ///< nodes per panel, in c and in psi
   Rule1D outer;
   std::vector<double> reflection;  ///< per outer node: 2 integral D G2_R / mu dpsi
-  std::vector<double> reflection_error;  ///< per outer node: its estimate (panel_sum)
   std::vector<int> begin;          ///< per outer node + 1: its first psi node (refraction)
   std::vector<double> hz, weight, d;
 };
@@ -347,7 +346,7 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
   const double finest = std::min(t.z_floor > 0 ? std::min(lobe, t.z_floor / 2) : lobe, t.c_layer / 4);  // Beckmann's layer at z_floor
   n.order = gl.size();
   n.outer = piecewise_rule(gl, edges(t, transmission), lo, 1, finest);
-  n.reflection.clear(), n.reflection_error.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
+  n.reflection.clear(), n.begin.assign(1, 0), n.hz.clear(), n.weight.clear(), n.d.clear();
   const glass_null::NullRules& rules = glass_null::null_rules(n.order);
   thread_local Rule1D psi;
   thread_local std::vector<double> hz, d, integrand;
@@ -366,9 +365,8 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
     }
     integrand.resize(psi.size());
     for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
-    const PanelSum sum = panel_sum(rules, psi.w.data(), integrand.data(), psi.size());
-    n.reflection.push_back(2 * sum.value);  // the mirror half psi < 0 alike
-    n.reflection_error.push_back(2 * sum.error);
+    // Summed panel by panel as refraction's is; its estimate is by_difference's, not the sum's.
+    n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size()).value);  // psi < 0 alike
   }
 }
 
@@ -390,7 +388,7 @@ PanelSum part_at_eta(const Texel& t, Part part, const HalfVectorNodes& n) {
     PanelSum inner;
     double factor;
     if (part == Part::reflection) {
-      factor = f, inner = {n.reflection[i], n.reflection_error[i]};
+      factor = f, inner = {n.reflection[i], 0};  // reflection's error: by_difference
     } else {
       const double k = dielectric::refraction_coefficient(c, t.eta);
       const int first = n.begin[i], count = n.begin[i + 1] - first;

@@ -29,7 +29,7 @@
 // there, and grades the piece of the first panel beyond it away from the fit's branch point at 0
 // (graded_from_origin). Three orders on the same panels (n, n - d, n - 2d) give the value and the
 // estimate: per panel, the value's two differences extrapolated at half their contraction rate
-// (extrapolated_error). That bounds the value's error only where every rule resolves every
+// (half_rate_error). That bounds the value's error only where every rule resolves every
 // non-smooth point, which is what the gradings above are sized for (each was found where the
 // estimate fell below the true error). Before issue 15 the estimate was the difference to the
 // second order alone, the lower order's error: 60-8000x the value's. mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
@@ -45,6 +45,7 @@
 
 #include "platform/cancel.h"
 #include "integrate/fixed_math.h"
+#include "integrate/estimate.h"
 #include "integrate/gauss_legendre.h"
 #include "integrate/smith_lambda.h"
 #include "integrate/vector_clones.h"
@@ -343,22 +344,15 @@ struct TexelRules {
   int cone_levels;
 };
 
-/// The error of the value's order on one panel, from its differences to the next two orders,
-/// d_fine = |Q_n - Q_m| and d_mid = |Q_m - Q_l| (n - m = m - l). Where the differences contract
-/// by r = d_fine / d_mid < 1/2, geometric convergence would put Q_n's error at ~ d_fine r
-/// (integrate/estimate.h's geometric_error, which states twice that); this takes half that rate,
-/// 8 d_fine sqrt(r), and d_fine itself (Q_m's error, a bound for Q_n's) where they do not contract
-/// or d_mid is rounding. Half the rate, because the low orders (draft's 2-node rule) are not yet
-/// converging at their asymptotic rate, nor are panels graded to a non-smooth point, which
-/// converge algebraically: with the full rate 44 texels of a 16 x 16 gltf_fit table were
-/// unbounded at draft (by up to 10x) and 8 at coarse; with half of it and the factor 2 a few
-/// texels of the 128 x 128 table at draft, fine and production (by up to 1.34x), with 4 one of
-/// the ashikhmin table at fine (1.63x: mu = 1/256, r = 0.0128); with 8 none
-/// (bench/sheen_g1_bench.cpp).
-double extrapolated_error(double d_fine, double d_mid, double noise) {
-  if (!(d_mid > noise) || 2 * d_fine > d_mid) return d_fine;
-  return std::min(d_fine, 8 * d_fine * std::sqrt(d_fine / d_mid));
-}
+// The error of the value's order on one panel, from its differences to the next two orders,
+// d_fine = |Q_n - Q_m| and d_mid = |Q_m - Q_l| (n - m = m - l), is integrate/estimate.h's
+// half_rate_error, 8 d_fine sqrt(d_fine / d_mid), not geometric_error's full rate: the low
+// orders (draft's 2-node rule) are not yet converging at their asymptotic rate, nor are panels
+// graded to a non-smooth point, which converge algebraically. Measured (bench/sheen_g1_bench.cpp):
+// with the full rate 44 texels of a 16 x 16 gltf_fit table were unbounded at draft (by up to
+// 10x) and 8 at coarse; with half of it and the factor 2 a few texels of the 128 x 128 table at
+// draft, fine and production (by up to 1.34x), with 4 one of the ashikhmin table at fine (1.63x:
+// mu = 1/256, r = 0.0128); with 8 none.
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
 /// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
@@ -378,7 +372,7 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
     if (k == 0) lambda_part += l.weight * 4 * v.mu * w * w * p * (l.lambda_error + v.lambda_error);
   };
   const std::vector<double> kinks = spec.visibility == SheenVisibility::gltf_fit ? clamp_kinks(row, v) : std::vector<double>{};
-  // Panel by panel: the value, and its extrapolated_error from the three orders summed per panel,
+  // Panel by panel: the value, and its half_rate_error from the three orders summed per panel,
   // which does not cancel where the low orders err both ways (at r = 1/16, mu = 1/4 the 8- and
   // 5-node sums agreed to 1e-9 while the 8-node one erred by 1e-8).
   for (int p = 0; p < static_cast<int>(row.panels.size()); ++p) {
@@ -395,7 +389,7 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
       }
     }
     sum += part[0];
-    error += extrapolated_error(std::abs(part[0] - part[1]), std::abs(part[1] - part[2]), 0x1p-50 * std::abs(part[0]));
+    error += half_rate_error(std::abs(part[0] - part[1]), std::abs(part[1] - part[2]), 0x1p-50 * std::abs(part[0]));
   }
   Estimate<1> e;
   e.value[0] = row.norm * sum;
@@ -547,7 +541,7 @@ extern const KindInfo sheen_kind{
     // gltf_fit and ashikhmin, at each level (bench/sheen_g1_bench.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
-    // Measured with the three orders' extrapolated_error (issue 15; every texel bounded at every
+    // Measured with the three orders' half_rate_error (issue 15; every texel bounded at every
     // level against the finest level): max true error 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13
     // (gltf_fit) and 2.2e-7, 4.2e-10, 4.2e-10, 1.4e-11, 4.5e-13 (ashikhmin).
     .expected_error = {6.2e-5, 2.4e-7, 2.4e-7, 1.9e-9, 5.3e-11, 3.9e-13},

@@ -121,7 +121,7 @@ Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
       value += r.w[i] * (2 * r.mu[i] * e_i);
       null1 += r.null1[i] * e_i;
       null2 += r.null2[i] * e_i;
-      error += r.w[i] * (2 * r.mu[i] * e.error[e.index(i, row, 0, 0)]);
+      error += r.w[i] * (2 * r.mu[i] * e.error_at(i, row, 0));
     }
     error += p.null_factor * 2 * p.top * std::max(std::abs(null1), std::abs(null2));
   }

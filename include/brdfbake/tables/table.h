@@ -72,6 +72,7 @@ struct Table {
   double& at(int x, int y, int z, int c) { return values[index(x, y, z, c)]; }
   double at(int x, int y, int z, int c) const { return values[index(x, y, z, c)]; }
   double& error_at(int x, int y, int c) { return error[index(x, y, 0, c)]; }
+  double error_at(int x, int y, int c) const { return error[index(x, y, 0, c)]; }
 
   /// The largest error estimate of channel c, or of any channel for c = -1.
   double max_error(int c = -1) const;

@@ -37,7 +37,7 @@ brdfbake_test(glass_estimate_test tables/glass_estimate_test.cpp)
 brdfbake_test(preset_test presets/preset_test.cpp tables/combine_test.cpp COST 100)
 add_dependencies(preset_test brdfbake)
 brdfbake_test(recipe_test recipe/recipe_test.cpp)
-brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp io/foreign_image_test.cpp)
+brdfbake_test(io_test io/sha256_test.cpp io/diff_test.cpp io/foreign_image_test.cpp io/atomic_file_test.cpp)
 target_link_libraries(io_test PRIVATE PkgConfig::OPENEXR)  # writes a foreign EXR
 add_dependencies(io_test brdfbake_oiio)  # foreign_image_test decodes through the module
 brdfbake_test(cli_test cli/cli_test.cpp cli/diff_cli_test.cpp cli/bad_input_test.cpp cli/interrupt_test.cpp

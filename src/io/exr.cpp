@@ -2,14 +2,7 @@
 #include "io/exr.h"
 
 #include <Imath/half.h>
-#include <OpenEXR/IexBaseExc.h>
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfIO.h>
-#include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/openexr.h>
 
 #include <unistd.h>
 
@@ -31,26 +24,64 @@ namespace brdfbake {
 
 namespace {
 
-/// OpenEXR's output stream, into memory: OpenEXR writes a file in hundreds of small pieces and
-/// seeks back to fill in its offset table, and the bytes go to the AtomicFile's descriptor in one
-/// write at the end (flush()). OpenEXR never opens the temporary again by name, which a link could
-/// redirect.
-class BufferedOutput : public Imf::OStream {
- public:
-  explicit BufferedOutput(const AtomicFile& file) : Imf::OStream(file.temp_path().c_str()) {}
-  void write(const char c[], int n) override {
-    const size_t end = at_ + static_cast<size_t>(n);
-    if (end > bytes_.size()) bytes_.resize(end);
-    std::copy(c, c + n, bytes_.begin() + static_cast<std::ptrdiff_t>(at_));
-    at_ = end;
-  }
-  uint64_t tellp() override { return at_; }
-  void seekp(uint64_t pos) override { at_ = static_cast<size_t>(std::min<uint64_t>(pos, bytes_.size())); }
-  void flush(AtomicFile& file) const { file.write(bytes_.data(), bytes_.size()); }
+/// What an OpenEXRCore context reads from or writes to: the file's bytes in memory, and the last
+/// error the library reported (through a callback, instead of its default print to stderr).
+///
+/// Writing: OpenEXRCore writes the header, the chunks and, at exr_finish, the offset table back
+/// before them (pwrite semantics); write_exr hands the bytes to the AtomicFile's descriptor in one
+/// write, and OpenEXR never opens the temporary by name, which a link could redirect.
+/// Reading: read_table has read the file once, whatever it was (a pipe cannot be opened again).
+struct CoreStream {
+  std::vector<char> written;
+  const std::string* read = nullptr;
+  std::string error;
 
- private:
-  std::vector<char> bytes_;
-  size_t at_ = 0;
+  static CoreStream& of(exr_const_context_t ctxt) {
+    void* self = nullptr;
+    exr_get_user_data(ctxt, &self);
+    return *static_cast<CoreStream*>(self);
+  }
+  static void keep_error(exr_const_context_t ctxt, exr_result_t code, const char* text) {
+    if (ctxt) of(ctxt).error = text ? text : exr_get_default_error_message(code);
+  }
+  static int64_t write(exr_const_context_t, void* self, const void* buffer, uint64_t size, uint64_t offset,
+                       exr_stream_error_func_ptr_t) {
+    std::vector<char>& b = static_cast<CoreStream*>(self)->written;
+    if (b.size() < offset + size) b.resize(offset + size);
+    std::memcpy(b.data() + offset, buffer, size);
+    return static_cast<int64_t>(size);
+  }
+  static int64_t read_at(exr_const_context_t, void* self, void* buffer, uint64_t size, uint64_t offset,
+                         exr_stream_error_func_ptr_t) {
+    const std::string& b = *static_cast<CoreStream*>(self)->read;
+    if (offset >= b.size()) return 0;
+    const uint64_t n = std::min<uint64_t>(size, b.size() - offset);
+    std::memcpy(buffer, b.data() + offset, n);
+    return static_cast<int64_t>(n);
+  }
+  static int64_t size(exr_const_context_t, void* self) { return static_cast<int64_t>(static_cast<CoreStream*>(self)->read->size()); }
+
+  exr_context_initializer_t initializer() {
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.user_data = this;
+    init.error_handler_fn = keep_error;
+    init.write_fn = write;
+    if (read) init.read_fn = read_at, init.size_fn = size;
+    return init;
+  }
+};
+
+/// An OpenEXRCore context, finished when it goes out of scope (finish() reports the result: a
+/// written file's offset table is written then).
+struct CoreContext {
+  exr_context_t ctxt = nullptr;
+  CoreContext() = default;
+  CoreContext(const CoreContext&) = delete;
+  CoreContext& operator=(const CoreContext&) = delete;
+  ~CoreContext() {
+    if (ctxt) exr_finish(&ctxt);
+  }
+  exr_result_t finish() { return exr_finish(&ctxt); }
 };
 
 }  // namespace
@@ -71,43 +102,98 @@ std::string unorm_note(const Table& t) {
 
 }  // namespace
 
+namespace {
+
+/// Throws OutputError for a failed OpenEXRCore call while writing `path`.
+void check_written(exr_result_t result, const CoreStream& stream, const std::string& path) {
+  if (result == EXR_ERR_SUCCESS) return;
+  throw OutputError(one_line("cannot write " + path + ": " +
+                             (stream.error.empty() ? std::string(exr_get_default_error_message(result)) : stream.error)));
+}
+
+/// The table's values as its channels store them, interleaved as in the table: half (rounded to
+/// nearest even) or float, unorm values quantised (unorm_note).
+std::vector<uint8_t> stored_pixels(const Table& t) {
+  const bool is_half = t.storage == Precision::half;
+  std::vector<uint8_t> bytes(t.values.size() * (is_half ? sizeof(uint16_t) : sizeof(float)));
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double v = t.values[i];
+    if (is_half) {
+      const uint16_t bits = half(static_cast<float>(v)).bits();
+      std::memcpy(&bytes[i * sizeof bits], &bits, sizeof bits);
+    } else {
+      const float f = static_cast<float>(stored_value(v, is_unorm(t.storage) ? t.storage : Precision::float32));
+      std::memcpy(&bytes[i * sizeof f], &f, sizeof f);
+    }
+  }
+  return bytes;
+}
+
+/// Encodes every scanline chunk of the part from `pixels` (interleaved, `n` channels).
+void write_chunks(exr_context_t ctxt, const std::vector<uint8_t>& pixels, const std::vector<std::string>& names, int w, int h,
+                  int element, const CoreStream& stream, const std::string& path) {
+  const auto check = [&](exr_result_t r) { check_written(r, stream, path); };
+  const int n = static_cast<int>(names.size());
+  int32_t lines = 0;
+  check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
+  exr_encode_pipeline_t encoder = EXR_ENCODE_PIPELINE_INITIALIZER;
+  for (int y = 0; y < h; y += lines) {
+    exr_chunk_info_t chunk;
+    check(exr_write_scanline_chunk_info(ctxt, 0, y, &chunk));
+    check(y == 0 ? exr_encoding_initialize(ctxt, 0, &chunk, &encoder) : exr_encoding_update(ctxt, 0, &chunk, &encoder));
+    for (int c = 0; c < encoder.channel_count; ++c) {  // the file's (sorted) channel order
+      exr_coding_channel_info_t& ch = encoder.channels[c];
+      const int column = static_cast<int>(std::find(names.begin(), names.end(), ch.channel_name) - names.begin());
+      ch.encode_from_ptr = pixels.data() + (static_cast<size_t>(y) * w * n + column) * element;
+      ch.user_pixel_stride = element * n;
+      ch.user_line_stride = element * n * w;
+      ch.user_data_type = ch.data_type;
+      ch.user_bytes_per_element = static_cast<int16_t>(element);
+    }
+    if (y == 0) check(exr_encoding_choose_default_routines(ctxt, 0, &encoder));
+    check(exr_encoding_run(ctxt, 0, &encoder));
+  }
+  check(exr_encoding_destroy(ctxt, &encoder));
+}
+
+}  // namespace
+
 // A 3-D table is stored as its z slices one below the other (slice 0 at the top): an image of
 // width x (height * depth) pixels; brdfbake:axis.z says so and the reader splits it again.
+// Written with OpenEXRCore, the OpenEXR library's C core: a process that loads only it starts
+// ~2.6M instructions sooner than one that loads the C++ library and its Iex (their ~4000 symbol
+// relocations, bound at load).
 void write_exr(const Table& t, const std::string& path) {
-  const int w = t.width(), h = t.height() * t.depth(), n = t.channel_count();
-  Imf::Header header(w, h);
-  header.compression() = Imf::ZIP_COMPRESSION;
-  header.lineOrder() = Imf::INCREASING_Y;  // row 0 of the table (the lowest roughness) first
-  const std::vector<std::string> names = file_channel_names(n);
-  const Imf::PixelType type = t.storage == Precision::half ? Imf::HALF : Imf::FLOAT;
-  for (const std::string& c : names) header.channels().insert(c, Imf::Channel(type));
-  header.insert("oiio:ColorSpace", Imf::StringAttribute("Raw"));
-  for (const auto& [key, value] : describe(t)) header.insert(key, Imf::StringAttribute(value));
-  if (const std::string note = unorm_note(t); !note.empty()) header.insert("brdfbake:exr_pixels", Imf::StringAttribute(note));
-
-  // The frame buffer must hold the channels' own type: round to half (to nearest even) here.
+  const int w = t.width(), h = t.height() * t.depth();
+  const std::vector<std::string> names = file_channel_names(t.channel_count());
   const bool is_half = t.storage == Precision::half;
-  std::vector<float> floats;
-  std::vector<half> halves;
-  for (double v : t.values) {
-    if (is_half) halves.push_back(half(static_cast<float>(v)));
-    else floats.push_back(static_cast<float>(stored_value(v, is_unorm(t.storage) ? t.storage : Precision::float32)));
+  CoreStream stream;
+  const auto check = [&](exr_result_t r) { check_written(r, stream, path); };
+  {
+    const exr_context_initializer_t init = stream.initializer();
+    CoreContext file;
+    check(exr_start_write(&file.ctxt, path.c_str(), EXR_WRITE_FILE_DIRECTLY, &init));
+    // OpenEXR sets the file's long-names flag only where a name needs it (over 31 characters).
+    const auto attributes = describe(t);
+    const bool long_names = std::any_of(attributes.begin(), attributes.end(), [](const auto& a) { return a.first.size() > 31; });
+    if (long_names) check(exr_set_longname_support(file.ctxt, 1));
+    int part = 0;
+    check(exr_add_part(file.ctxt, "", EXR_STORAGE_SCANLINE, &part));
+    check(exr_initialize_required_attr_simple(file.ctxt, part, w, h, EXR_COMPRESSION_ZIP));
+    check(exr_set_lineorder(file.ctxt, part, EXR_LINEORDER_INCREASING_Y));  // row 0 (the lowest roughness) first
+    for (const std::string& c : names) {
+      check(exr_add_channel(file.ctxt, part, c.c_str(), is_half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1));
+    }
+    check(exr_attr_set_string(file.ctxt, part, "oiio:ColorSpace", "Raw"));
+    for (const auto& [key, value] : attributes) check(exr_attr_set_string(file.ctxt, part, key.c_str(), value.c_str()));
+    if (const std::string note = unorm_note(t); !note.empty()) check(exr_attr_set_string(file.ctxt, part, "brdfbake:exr_pixels", note.c_str()));
+    check(exr_write_header(file.ctxt));
+    write_chunks(file.ctxt, stored_pixels(t), names, w, h, is_half ? 2 : 4, stream, path);
+    check(file.finish());  // writes the offset table
   }
-  char* base = is_half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(floats.data());
-  const size_t size = is_half ? sizeof(half) : sizeof(float);
-  Imf::FrameBuffer frame;
-  for (int c = 0; c < n; ++c) frame.insert(names[c], Imf::Slice(type, base + c * size, size * n, size * n * w));
-  AtomicFile file(path);
-  BufferedOutput stream(file);
-  try {
-    Imf::OutputFile out(stream, header);  // its destructor writes the offset table: before flush()
-    out.setFrameBuffer(frame);
-    out.writePixels(h);
-  } catch (const std::exception& e) {
-    throw OutputError("cannot write " + path + ": " + e.what());
-  }
-  stream.flush(file);
-  file.commit();
+  AtomicFile out(path);
+  out.write(stream.written.data(), stream.written.size());
+  out.commit();
 }
 
 namespace {
@@ -227,25 +313,6 @@ void check_exr_header(const std::string& bytes, const std::string& path) {
   }
 }
 
-/// A file's bytes as OpenEXR reads a file: read_table has read the file once, whatever it was
-/// (a pipe cannot be opened again by name).
-class MemoryStream : public Imf::IStream {
- public:
-  MemoryStream(const std::string& bytes, const std::string& path) : Imf::IStream(path.c_str()), bytes_(bytes) {}
-  bool read(char c[], int n) override {
-    if (n < 0 || static_cast<uint64_t>(n) > bytes_.size() - at_) throw Iex::InputExc("unexpected end of file");
-    std::memcpy(c, bytes_.data() + at_, static_cast<size_t>(n));
-    at_ += static_cast<size_t>(n);
-    return at_ < bytes_.size();
-  }
-  uint64_t tellg() override { return at_; }
-  void seekg(uint64_t pos) override { at_ = static_cast<size_t>(std::min<uint64_t>(pos, bytes_.size())); }
-
- private:
-  const std::string& bytes_;
-  size_t at_ = 0;
-};
-
 /// A unorm table's floats (unorm_note) back to the exact k / (2^bits - 1) they round: the EXR then
 /// reads as its KTX2 does. Values that are not the float of such a k (a foreign file) stay as they are.
 void snap_to_unorm(Table& t) {
@@ -261,77 +328,164 @@ std::string first_line(const std::string& s) { return s.substr(0, s.find('\n'));
 
 }  // namespace
 
-Table decode_exr(const std::string& bytes, const std::string& path, Precision* pixels_type) {
-  // OpenEXR sizes its line-offset table and line buffers from the header's data window as it opens
-  // the file, before the checks below can run: a hostile 2 kB header made it allocate and clear
-  // hundreds of MB. Its own limit (checked while the header is read) stops that first; it is far
-  // above any table (2-D at most 4096 wide, 3-D stacked 256 x 65536).
-  Imf::Header::setMaxImageSize(1 << 16, 1 << 16);
-  Imf::Header::setMaxTileSize(1 << 12, 1 << 12);
-  check_exr_header(bytes, path);
-  const uint64_t file_bytes = bytes.size();
-  try {
-    MemoryStream stream(bytes, path);
-    Imf::InputFile in(stream);
-    const Imf::Header& h = in.header();
-    const Imath::Box2i dw = h.dataWindow();
-    const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, ht = int64_t(dw.max.y) - dw.min.y + 1;
-    std::vector<std::string> names;
-    bool all_half = true, any_half = false;
-    for (auto c = h.channels().begin(); c != h.channels().end(); ++c) {
-      names.push_back(c.name());
-      all_half = all_half && c.channel().type == Imf::HALF;
-      any_half = any_half || c.channel().type == Imf::HALF;
-      if (c.channel().xSampling != 1 || c.channel().ySampling != 1) {
-        throw ReadError(one_line(path + ": channel " + c.name() + " is subsampled: not a table"));
+namespace {
+
+/// Throws ReadError for a failed OpenEXRCore call while reading `path`.
+void check_read(exr_result_t result, const CoreStream& stream, const std::string& path) {
+  if (result == EXR_ERR_SUCCESS) return;
+  const std::string why = stream.error.empty() ? std::string(exr_get_default_error_message(result)) : stream.error;
+  throw ReadError(one_line(path + ": not a readable EXR file (" + first_line(why) + ")"));
+}
+
+/// What the reader needs of a part's header: its data window and channels.
+struct ExrLayout {
+  exr_attr_box2i_t window;
+  int64_t width, height;
+  std::vector<std::string> names;  ///< in the order a shader reads them (channel_rank)
+  bool all_half = true, any_half = false;
+};
+
+ExrLayout read_layout(exr_const_context_t ctxt, const CoreStream& stream, const std::string& path) {
+  const auto check = [&](exr_result_t r) { check_read(r, stream, path); };
+  ExrLayout l;
+  check(exr_get_data_window(ctxt, 0, &l.window));
+  l.width = int64_t(l.window.max.x) - l.window.min.x + 1, l.height = int64_t(l.window.max.y) - l.window.min.y + 1;
+  const exr_attr_chlist_t* channels = nullptr;
+  check(exr_get_channels(ctxt, 0, &channels));
+  for (int c = 0; c < channels->num_channels; ++c) {
+    const exr_attr_chlist_entry_t& e = channels->entries[c];
+    const std::string name(e.name.str, static_cast<size_t>(e.name.length));
+    l.names.push_back(name);
+    l.all_half = l.all_half && e.pixel_type == EXR_PIXEL_HALF;
+    l.any_half = l.any_half || e.pixel_type == EXR_PIXEL_HALF;
+    if (e.x_sampling != 1 || e.y_sampling != 1) throw ReadError(one_line(path + ": channel " + name + " is subsampled: not a table"));
+  }
+  std::stable_sort(l.names.begin(), l.names.end(), [](const std::string& a, const std::string& b) { return channel_rank(a) < channel_rank(b); });
+  return l;
+}
+
+/// Refuses a header that claims more values than its file can hold even compressed (ZIP and PIZ
+/// expand at most ~1000x), before anything is allocated: a 2 kB file cannot ask for 2 GiB. In
+/// double: the product of three header fields cannot overflow there.
+void check_claimed_size(const ExrLayout& l, uint64_t file_bytes, const std::string& path) {
+  const int64_t n = static_cast<int64_t>(l.names.size());
+  const double claimed = double(std::max<int64_t>(l.width, 0)) * double(std::max<int64_t>(l.height, 0)) * double(n) * sizeof(float);
+  if (claimed > 2048 * double(file_bytes) + double(1 << 20)) {
+    throw ReadError(path + ": its header claims " + format_number(claimed, 3) + " bytes of values, more than its " +
+                    format_number(double(file_bytes)) + " bytes can hold");
+  }
+  if (l.width < 1 || l.height < 1 || n < 1 || claimed > double(max_table_bytes)) {
+    throw ReadError(path + ": " + std::to_string(l.width) + "x" + std::to_string(l.height) + " with " + std::to_string(n) +
+                    " channels is not a table brdfbake reads");
+  }
+}
+
+/// Decodes one chunk (a block of scanlines, or a tile) into `pixels` as floats, interleaved in
+/// `l.names` order, its first pixel at (x0, y0) from the data window's origin; OpenEXRCore converts
+/// half and uint to float.
+void decode_chunk(exr_const_context_t ctxt, const exr_chunk_info_t& chunk, int64_t x0, int64_t y0, const ExrLayout& l,
+                  std::vector<float>& pixels, exr_decode_pipeline_t& decoder, bool first, const CoreStream& stream,
+                  const std::string& path) {
+  const auto check = [&](exr_result_t r) { check_read(r, stream, path); };
+  check(first ? exr_decoding_initialize(ctxt, 0, &chunk, &decoder) : exr_decoding_update(ctxt, 0, &chunk, &decoder));
+  const int64_t n = static_cast<int64_t>(l.names.size());
+  if (x0 < 0 || y0 < 0 || x0 + chunk.width > l.width || y0 + chunk.height > l.height) {
+    throw ReadError(path + ": not a readable EXR file (a chunk lies outside the data window)");
+  }
+  for (int c = 0; c < decoder.channel_count; ++c) {
+    exr_coding_channel_info_t& ch = decoder.channels[c];
+    const int64_t column = std::find(l.names.begin(), l.names.end(), ch.channel_name) - l.names.begin();
+    ch.decode_to_ptr = reinterpret_cast<uint8_t*>(pixels.data() + (y0 * l.width + x0) * n + column);
+    ch.user_pixel_stride = static_cast<int32_t>(sizeof(float) * n);
+    ch.user_line_stride = static_cast<int32_t>(sizeof(float) * n * l.width);
+    ch.user_data_type = EXR_PIXEL_FLOAT;
+    ch.user_bytes_per_element = sizeof(float);
+  }
+  check(exr_decoding_choose_default_routines(ctxt, 0, &decoder));
+  check(exr_decoding_run(ctxt, 0, &decoder));
+}
+
+/// Every pixel of the part (scanline, or tiled at its full-resolution level) as floats.
+std::vector<float> read_pixels(exr_const_context_t ctxt, const ExrLayout& l, const CoreStream& stream, const std::string& path) {
+  const auto check = [&](exr_result_t r) { check_read(r, stream, path); };
+  std::vector<float> pixels(static_cast<size_t>(l.width * l.height) * l.names.size());
+  exr_storage_t storage;
+  check(exr_get_storage(ctxt, 0, &storage));
+  exr_decode_pipeline_t decoder = EXR_DECODE_PIPELINE_INITIALIZER;
+  bool first = true;
+  if (storage == EXR_STORAGE_SCANLINE) {
+    int32_t lines = 0;
+    check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
+    for (int64_t y = l.window.min.y; y <= l.window.max.y; y += lines, first = false) {
+      exr_chunk_info_t chunk;
+      check(exr_read_scanline_chunk_info(ctxt, 0, static_cast<int>(y), &chunk));
+      decode_chunk(ctxt, chunk, 0, y - l.window.min.y, l, pixels, decoder, first, stream, path);
+    }
+  } else if (storage == EXR_STORAGE_TILED) {
+    int32_t tile_w = 0, tile_h = 0;
+    check(exr_get_tile_sizes(ctxt, 0, 0, 0, &tile_w, &tile_h));
+    for (int64_t ty = 0; ty * tile_h < l.height; ++ty) {
+      for (int64_t tx = 0; tx * tile_w < l.width; ++tx, first = false) {
+        exr_chunk_info_t chunk;
+        check(exr_read_tile_chunk_info(ctxt, 0, static_cast<int>(tx), static_cast<int>(ty), 0, 0, &chunk));
+        decode_chunk(ctxt, chunk, tx * tile_w, ty * tile_h, l, pixels, decoder, first, stream, path);
       }
     }
-    std::stable_sort(names.begin(), names.end(),
-                     [](const std::string& a, const std::string& b) { return channel_rank(a) < channel_rank(b); });
-    const int64_t n = static_cast<int64_t>(names.size());
-    // A header may claim more values than its file can hold even compressed (ZIP and PIZ expand
-    // at most ~1000x): refused before allocating, so a 2 kB file cannot ask for 2 GiB.
-    // In double: the product of three header fields cannot overflow there.
-    const double claimed = double(std::max<int64_t>(w, 0)) * double(std::max<int64_t>(ht, 0)) * double(n) * sizeof(float);
-    if (claimed > 2048 * double(file_bytes) + double(1 << 20)) {
-      throw ReadError(path + ": its header claims " + format_number(claimed, 3) + " bytes of values, more than its " +
-                      format_number(double(file_bytes)) + " bytes can hold");
-    }
-    if (w < 1 || ht < 1 || n < 1 || claimed > double(max_table_bytes)) {
-      throw ReadError(path + ": " + std::to_string(w) + "x" + std::to_string(ht) + " with " + std::to_string(n) +
-                      " channels is not a table brdfbake reads");
-    }
-    std::vector<float> pixels(static_cast<size_t>(w * ht * n));
-    Imf::FrameBuffer frame;
-    // Slice::Make places the data window's origin (which may be negative) at pixels.data()
-    // without forming an out-of-range pointer (found by the EXR fuzzer under UBSan).
-    for (int64_t c = 0; c < n; ++c) {
-      frame.insert(names[c], Imf::Slice::Make(Imf::FLOAT, pixels.data() + c, dw, sizeof(float) * n, sizeof(float) * n * w));
-    }
-    in.setFrameBuffer(frame);
-    in.readPixels(dw.min.y, dw.max.y);
-    std::vector<std::pair<std::string, std::string>> keys;
-    for (auto a = h.begin(); a != h.end(); ++a) {
-      if (const auto* sa = dynamic_cast<const Imf::StringAttribute*>(&a.attribute())) keys.push_back({a.name(), sa->value()});
-    }
-    Table t;
-    t.axes = {Axis{"x", "x", Mapping::linear, Grid::texel_center, static_cast<int>(w)}};
-    const int64_t depth = stacked_slices(keys, ht);
-    if (ht > 1) t.axes.push_back(Axis{"y", "y", Mapping::linear, Grid::texel_center, static_cast<int>(ht / depth)});
-    if (depth > 1) t.axes.push_back(Axis{"z", "z", Mapping::linear, Grid::texel_center, static_cast<int>(depth)});
-    for (const std::string& c : names) t.channels.push_back({c, ""});
-    t.values.assign(pixels.begin(), pixels.end());
-    t.error.assign(t.values.size(), 0.0);
-    t.storage = all_half ? Precision::half : Precision::float32;
-    if (pixels_type) *pixels_type = any_half ? Precision::half : Precision::float32;
-    apply_description(t, keys, names);
-    snap_to_unorm(t);
-    return t;
-  } catch (const ReadError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ReadError(one_line(path + ": not a readable EXR file (" + first_line(e.what()) + ")"));
+  } else {
+    throw ReadError(path + ": a deep EXR part is not a table brdfbake reads");
   }
+  check(exr_decoding_destroy(ctxt, &decoder));
+  return pixels;
+}
+
+/// The part's string attributes, sorted by name.
+std::vector<std::pair<std::string, std::string>> string_attributes(exr_const_context_t ctxt, const CoreStream& stream,
+                                                                   const std::string& path) {
+  const auto check = [&](exr_result_t r) { check_read(r, stream, path); };
+  int32_t count = 0;
+  check(exr_get_attribute_count(ctxt, 0, &count));
+  std::vector<std::pair<std::string, std::string>> keys;
+  for (int32_t i = 0; i < count; ++i) {
+    const exr_attribute_t* a = nullptr;
+    check(exr_get_attribute_by_index(ctxt, 0, EXR_ATTR_LIST_SORTED_ORDER, i, &a));
+    if (a->type == EXR_ATTR_STRING && a->string) keys.push_back({a->name, std::string(a->string->str, static_cast<size_t>(a->string->length))});
+  }
+  return keys;
+}
+
+}  // namespace
+
+Table decode_exr(const std::string& bytes, const std::string& path, Precision* pixels_type) {
+  check_exr_header(bytes, path);
+  CoreStream stream;
+  stream.read = &bytes;
+  exr_context_initializer_t init = stream.initializer();
+  // OpenEXRCore's own limits on what a header may claim, checked as it is read; far above any
+  // table (2-D at most 4096 wide, 3-D stacked 256 x 65536).
+  init.max_image_width = init.max_image_height = 1 << 16;
+  init.max_tile_width = init.max_tile_height = 1 << 12;
+  CoreContext file;
+  check_read(exr_start_read(&file.ctxt, path.c_str(), &init), stream, path);
+  int parts = 0;
+  check_read(exr_get_count(file.ctxt, &parts), stream, path);
+  if (parts != 1) throw ReadError(path + ": a multi-part EXR file is not a table brdfbake reads");
+  const ExrLayout l = read_layout(file.ctxt, stream, path);
+  check_claimed_size(l, bytes.size(), path);
+  const std::vector<float> pixels = read_pixels(file.ctxt, l, stream, path);
+  const std::vector<std::pair<std::string, std::string>> keys = string_attributes(file.ctxt, stream, path);
+  Table t;
+  t.axes = {Axis{"x", "x", Mapping::linear, Grid::texel_center, static_cast<int>(l.width)}};
+  const int64_t depth = stacked_slices(keys, l.height);
+  if (l.height > 1) t.axes.push_back(Axis{"y", "y", Mapping::linear, Grid::texel_center, static_cast<int>(l.height / depth)});
+  if (depth > 1) t.axes.push_back(Axis{"z", "z", Mapping::linear, Grid::texel_center, static_cast<int>(depth)});
+  for (const std::string& c : l.names) t.channels.push_back({c, ""});
+  t.values.assign(pixels.begin(), pixels.end());
+  t.error.assign(t.values.size(), 0.0);
+  t.storage = l.all_half ? Precision::half : Precision::float32;
+  if (pixels_type) *pixels_type = l.any_half ? Precision::half : Precision::float32;
+  apply_description(t, keys, l.names);
+  snap_to_unorm(t);
+  return t;
 }
 
 }  // namespace brdfbake

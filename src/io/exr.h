@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// OpenEXR output, written with the OpenEXR library itself (the library OpenImageIO uses for EXR;
-// linking OpenImageIO would cost every run ~0.45 s of loading its ~260 shared libraries): half
+// OpenEXR output and input through OpenEXRCore, the C core of the OpenEXR library (the library
+// OpenImageIO uses for EXR; linking OpenImageIO would cost every run ~0.45 s of loading its ~260
+// shared libraries, and OpenEXR's C++ layer ~2.6M instructions of symbol binding): half
 // or float channels named as viewers expect, the table's self-description as string attributes,
 // oiio:ColorSpace "Raw" (these are data, not colours; OpenImageIO reads it back), no timestamp.
 #pragma once

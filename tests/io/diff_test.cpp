@@ -9,7 +9,10 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 
 #include <bit>
 #include <cmath>
@@ -240,6 +243,73 @@ TEST_F(Diff, ExrDataWindowsNeedNotStartAtTheOrigin) {
   ASSERT_EQ(t.height(), 3);
   ASSERT_EQ(t.channel_count(), 2);
   for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(t.values[i], values[i]) << i;
+}
+
+// A foreign tiled EXR (tiles overhanging the data window, which starts off the origin; a half
+// and a float channel; PIZ), as OpenEXR's C++ library writes it: read tile by tile through
+// OpenEXRCore, half widened exactly.
+TEST_F(Diff, TiledExrFilesReadTileByTile) {
+  const Imath::Box2i window({1, -2}, {7, 2});  // 7 x 5, tiles of 3 x 2: the last column and row overhang
+  Imf::Header header(window, window);
+  header.compression() = Imf::PIZ_COMPRESSION;
+  header.setTileDescription(Imf::TileDescription(3, 2, Imf::ONE_LEVEL));
+  header.channels().insert("R", Imf::Channel(Imf::HALF));
+  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+  std::vector<half> red(7 * 5);
+  std::vector<float> green(7 * 5);
+  for (size_t i = 0; i < red.size(); ++i) red[i] = half(0.25f * static_cast<float>(i) - 3), green[i] = std::sqrt(static_cast<float>(i));
+  Imf::FrameBuffer frame;
+  frame.insert("R", Imf::Slice::Make(Imf::HALF, red.data(), window, sizeof(half), 7 * sizeof(half)));
+  frame.insert("G", Imf::Slice::Make(Imf::FLOAT, green.data(), window, sizeof(float), 7 * sizeof(float)));
+  {
+    Imf::TiledOutputFile out(path("tiled.exr").c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+  }
+  Precision pixels = Precision::float32;
+  std::ifstream file(path("tiled.exr"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const Table t = decode_exr(bytes, path("tiled.exr"), &pixels);
+  ASSERT_EQ(t.width(), 7);
+  ASSERT_EQ(t.height(), 5);
+  ASSERT_EQ(t.channel_count(), 2);
+  EXPECT_EQ(t.channels[0].name, "R");
+  EXPECT_EQ(pixels, Precision::half);
+  for (size_t i = 0; i < red.size(); ++i) {
+    EXPECT_EQ(t.values[2 * i], static_cast<float>(red[i])) << i;
+    EXPECT_EQ(t.values[2 * i + 1], green[i]) << i;
+  }
+}
+
+// The other direction: what write_exr writes (through OpenEXRCore) OpenEXR's C++ library reads
+// back, values and attributes, half and float.
+TEST_F(Diff, WrittenExrFilesReadBackThroughOpenExrsCppLibrary) {
+  for (const Precision storage : {Precision::float32, Precision::half}) {
+    SCOPED_TRACE(name(storage));
+    Table t = make_table("ab", "test", {mu_axis(5, Grid::node), roughness_axis(37, Grid::texel_center, Mapping::squared)},
+                         {{"A", "scale"}, {"B", "bias"}});
+    t.storage = storage;
+    for (size_t i = 0; i < t.values.size(); ++i) t.values[i] = std::sin(0.1 * static_cast<double>(i));
+    write_exr(t, path("ab.exr"));
+    Imf::InputFile in(path("ab.exr").c_str());
+    const Imath::Box2i dw = in.header().dataWindow();
+    ASSERT_EQ(dw.max.x - dw.min.x + 1, 5);
+    ASSERT_EQ(dw.max.y - dw.min.y + 1, 37);
+    EXPECT_EQ(in.header().compression(), Imf::ZIP_COMPRESSION);
+    const auto* colour = in.header().findTypedAttribute<Imf::StringAttribute>("oiio:ColorSpace");
+    ASSERT_NE(colour, nullptr);
+    EXPECT_EQ(colour->value(), "Raw");
+    EXPECT_NE(in.header().findTypedAttribute<Imf::StringAttribute>("brdfbake:axis.y.mapping"), nullptr);
+    std::vector<float> back(t.values.size());
+    Imf::FrameBuffer frame;
+    for (int c = 0; c < 2; ++c) frame.insert(c ? "G" : "R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data() + c), 8, 40));
+    in.setFrameBuffer(frame);
+    in.readPixels(0, 36);
+    for (size_t i = 0; i < back.size(); ++i) {
+      const float want = storage == Precision::half ? static_cast<float>(half(static_cast<float>(t.values[i]))) : static_cast<float>(t.values[i]);
+      EXPECT_EQ(back[i], want) << i;
+    }
+  }
 }
 
 TEST_F(Diff, ThreeDimensionalTablesRoundTripThroughExrAndKtx2) {

@@ -62,6 +62,7 @@ add_library(brdfbake_core
   src/recipe/table_keys.cpp
   src/recipe/recipe.cpp
   src/recipe/presets.cpp
+  src/recipe/toml_library.cpp
   src/platform/atomic_file.cpp
   src/platform/output_dir.cpp
   src/io/description.cpp
@@ -104,7 +105,13 @@ target_include_directories(brdfbake_core PUBLIC
 target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
   PUBLIC TBB::tbb
-  PRIVATE PkgConfig::OPENEXR PkgConfig::PNG tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::OPENEXR PkgConfig::PNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# toml++ compiled into the library (src/recipe/toml_library.cpp) from its headers, not linked as
+# Debian's libtomlplusplus.so: loading that costs every run ~0.3M instructions of symbol binding,
+# and the installed library then needs no toml++ of its consumers.
+set(BRDFBAKE_TOML_INCLUDE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(brdfbake_core PRIVATE ${BRDFBAKE_TOML_INCLUDE})
+target_compile_definitions(brdfbake_core PRIVATE TOML_HEADER_ONLY=0)
 configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h @ONLY)
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
@@ -147,6 +154,8 @@ target_link_libraries(brdfbake_chart PUBLIC brdfbake_core)
 add_executable(brdfbake src/cli/main.cpp src/cli/bake_command.cpp src/cli/diff_command.cpp src/cli/chart_command.cpp
   src/cli/file_commands.cpp src/cli/progress.cpp)
 target_link_libraries(brdfbake PRIVATE brdfbake_core brdfbake_chart CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(brdfbake PRIVATE ${BRDFBAKE_TOML_INCLUDE})
+target_compile_definitions(brdfbake PRIVATE TOML_HEADER_ONLY=0)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 if(TARGET brdfbake_oiio)

@@ -104,7 +104,6 @@ target_include_directories(brdfbake_core PUBLIC
 # the target, not from a CMAKE_CXX_STANDARD of their own (examples/ set none, and build).
 target_compile_features(brdfbake_core PUBLIC cxx_std_20)
 target_link_libraries(brdfbake_core
-  PUBLIC TBB::tbb
   PRIVATE PkgConfig::OPENEXR PkgConfig::PNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # toml++ compiled into the library (src/recipe/toml_library.cpp) from its headers, not linked as
 # Debian's libtomlplusplus.so: loading that costs every run ~0.3M instructions of symbol binding,
@@ -112,6 +111,9 @@ target_link_libraries(brdfbake_core
 set(BRDFBAKE_TOML_INCLUDE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(brdfbake_core PRIVATE ${BRDFBAKE_TOML_INCLUDE})
 target_compile_definitions(brdfbake_core PRIVATE TOML_HEADER_ONLY=0)
+# Imath's half converts to float arithmetically, not through its table in libImath: one shared
+# C++ library fewer to load.
+target_compile_definitions(brdfbake_core PRIVATE IMATH_HALF_NO_LOOKUP_TABLE)
 configure_file(src/version.h.in ${PROJECT_BINARY_DIR}/generated/brdfbake/version.h @ONLY)
 # Where the project's own files live until `cmake --install` puts them elsewhere.
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_DEFAULT_OCIO="${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio")
@@ -123,6 +125,7 @@ file(RELATIVE_PATH BRDFBAKE_MODULE_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INST
 target_compile_definitions(brdfbake_core PRIVATE BRDFBAKE_MODULE_FROM_BIN="${BRDFBAKE_MODULE_FROM_BIN}"
   BRDFBAKE_BUILD_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_oiio.so"
   BRDFBAKE_BUILD_COLOUR_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_ocio.so"
+  BRDFBAKE_BUILD_PARALLEL_MODULE="${PROJECT_BINARY_DIR}/libbrdfbake_tbb.so"
   BRDFBAKE_INSTALLED_MODULE_DIR="${CMAKE_INSTALL_PREFIX}/${BRDFBAKE_MODULE_LIBDIR}")
 # A module: a shared library the tool dlopen()s (platform/module_loader.h), built into the build
 # tree beside the tool and installed as LIBDIR/brdfbake/lib<name>.so.
@@ -133,6 +136,10 @@ function(brdfbake_module name)
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   install(TARGETS ${name} LIBRARY DESTINATION ${BRDFBAKE_MODULE_LIBDIR})
 endfunction()
+# The oneTBB module (integrate/parallel.cpp: work shared between threads), always built.
+brdfbake_module(brdfbake_tbb src/parallel_module/tbb_pool.cpp)
+target_link_libraries(brdfbake_tbb PRIVATE TBB::tbb)
+add_dependencies(brdfbake_core brdfbake_tbb)
 # The OpenColorIO module (platform/colour_module.h: previews, sheets, heatmaps), always built;
 # anything linking the library gets it built first.
 brdfbake_module(brdfbake_ocio src/colour_module/ocio_display.cpp)
@@ -158,6 +165,14 @@ target_include_directories(brdfbake PRIVATE ${BRDFBAKE_TOML_INCLUDE})
 target_compile_definitions(brdfbake PRIVATE TOML_HEADER_ONLY=0)
 target_compile_definitions(brdfbake PRIVATE BRDFBAKE_CHART_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/chart.py")
 set_target_properties(brdfbake PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The tool links no shared C++ library (oneTBB, OpenColorIO and OpenImageIO are modules behind C
+# interfaces, OpenEXR is used through its C core), so its C++ runtime can be static: loading
+# libstdc++.so costs every run ~1.6M instructions of symbol binding, about a third of a 2x2 bake.
+# Not under the sanitisers (clang, their own runtime) or when asked not to.
+option(BRDFBAKE_STATIC_CXX_RUNTIME "Link the brdfbake tool with a static libstdc++ and libgcc" ON)
+if(BRDFBAKE_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(brdfbake PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 if(TARGET brdfbake_oiio)
   add_dependencies(brdfbake brdfbake_oiio)  # `--target brdfbake` builds the module too
 endif()

@@ -7,7 +7,7 @@
 // its erfc form cancels to ~3e-15 of Lambda (at mu = 0.7, alpha = 0.8, against 40 digits).
 //   g1_bench [SIZE] [REPS]
 // Not Google Benchmark: one line per level, for the README's ladder.
-#include <tbb/global_control.h>
+#include "brdfbake/integrate/parallel.h"
 
 #include <algorithm>
 #include <chrono>
@@ -67,7 +67,7 @@ void print_accuracy(const Table& t, Distribution d, double us) {
 
 int main(int argc, char** argv) {
   const int size = argc > 1 ? std::stoi(argv[1]) : 64, reps = argc > 2 ? std::stoi(argv[2]) : 3;
-  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const brdfbake::WorkerLimit one_thread(1);
   for (Distribution d : {Distribution::ggx, Distribution::beckmann}) {
     std::printf("g1 %s %dx%d (texel centres, alpha = r^2), 1 thread\nlevel        us/texel   max_true   max_est    ratio  unbounded  worst\n",
                 std::string(name(d)).c_str(), size, size);

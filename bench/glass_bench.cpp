@@ -6,7 +6,7 @@
 // any texel (>= 1: every estimate bounds its error) and the number of values it does not bound
 // beyond the reference's own estimate.
 #include <benchmark/benchmark.h>
-#include <oneapi/tbb/global_control.h>
+#include "brdfbake/integrate/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +61,7 @@ const Reference& reference() {
 void BM_GlassLadder(benchmark::State& state) {
   const Level level = all_levels[state.range(0)];
   const Reference& ref = reference();
-  const oneapi::tbb::global_control one_thread(oneapi::tbb::global_control::max_allowed_parallelism, 1);
+  const brdfbake::WorkerLimit one_thread(1);
   Table t;
   double cpu_ms = 0;
   for (auto _ : state) {

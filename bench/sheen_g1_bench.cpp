@@ -11,7 +11,7 @@
 // runs one level only; BENCH_REF_FILE caches the finest table's values; BENCH_SHOW=1 lists the
 // texels whose estimate is below their true error, BENCH_SHOW=2 with sheen's tanh-sinh there too;
 // BENCH_MAX=1 names the texel of the largest estimate.
-#include <tbb/global_control.h>
+#include "brdfbake/integrate/parallel.h"
 
 #include <algorithm>
 #include <chrono>
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
   }
   const int size = std::stoi(argv[3]), reps = argc > 4 ? std::stoi(argv[4]) : 3;
   const bool finest_reference = argc > 5 && std::string(argv[5]) == "finest";
-  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const brdfbake::WorkerLimit one_thread(1);
   Job s = job_of(kind, model, size);
   shown_visibility = s.visibility;
   std::vector<double> ref;

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "brdfbake/integrate/parallel.h"
 
-#include "platform/cancel.h"
-
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <sched.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <numeric>
 #include <vector>
+
+#include "parallel_module/abi.h"
+#include "platform/cancel.h"
+#include "platform/module_loader.h"
 
 namespace brdfbake {
 
@@ -20,6 +22,17 @@ namespace {
 
 /// Set by a WorkerLimit of one thread: parallel_items runs everything inline.
 std::atomic<bool> serial_only{false};
+/// Set by a WorkerLimit of more than one thread: the most workers a run may use (0: all cores).
+std::atomic<int> thread_cap{0};
+
+constexpr ModuleSpec parallel_spec{"libbrdfbake_tbb.so", "BRDFBAKE_PARALLEL_MODULE", BRDFBAKE_BUILD_PARALLEL_MODULE,
+                                   BRDFBAKE_PARALLEL_MODULE_SYMBOL, BRDFBAKE_PARALLEL_MODULE_ABI, "oneTBB", "libtbb-dev"};
+
+/// How long the calling thread works alone before the rest of the items go to the pool: about what
+/// loading the module and starting oneTBB's threads costs (~2 ms measured for a 2x2 bake), so that
+/// a table done sooner never starts them, and one that is not loses at most this much of its
+/// parallel time. Which thread runs an item changes no value (see parallel.h).
+constexpr std::chrono::microseconds serial_start{3000};
 
 /// The stride of the order items run in: coprime with `count` and near count / golden ratio, so
 /// that the items done at any moment sample every part of the table alike, and the ETA drawn from
@@ -32,6 +45,34 @@ int64_t spread_stride(int count) {
   return s;
 }
 
+/// The cores this process may run on (its affinity mask), as oneTBB counts them.
+int available_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+  return std::max(1, CPU_COUNT(&set));
+}
+
+/// One run's items as the module calls them: the first exception an item throws is kept (none
+/// may cross the module's C interface), and the items not yet started are then skipped.
+struct ModuleRun {
+  const std::function<void(int)>& run;
+  std::mutex lock;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+
+  static void body(void* self, int k) {
+    auto& r = *static_cast<ModuleRun*>(self);
+    if (r.failed || stop_requested()) return;  // the remaining items are skipped; see parallel_items
+    try {
+      r.run(k);
+    } catch (...) {
+      std::lock_guard<std::mutex> guard(r.lock);
+      if (!r.failure) r.failure = std::current_exception();
+      r.failed = true;
+    }
+  }
+};
+
 }  // namespace
 
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
@@ -42,7 +83,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   std::mutex lock;
   double done = 0;
   const int64_t stride = spread_stride(count);
-  auto run = [&](int k) {
+  const std::function<void(int)> run = [&](int k) {
     const int i = static_cast<int>(k * stride % count);
     item(i);
     if (progress) {
@@ -51,39 +92,39 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
       progress(total > 0 ? done / total : 1.0);
     }
   };
-  // One worker allowed (-j 1) or one item: the calling thread does them, and TBB's pool (its
-  // threads, its allocator library) is never started, a third of a small bake's start-up.
-  if (count <= 1 || serial_only || tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1) {
-    for (int k = 0; k < count && !stop_requested(); ++k) run(k);
-  } else {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, count, 1),
-        [&](const tbb::blocked_range<int>& r) {
-          for (int k = r.begin(); k != r.end(); ++k) {
-            if (stop_requested()) return;  // the remaining items are skipped; see below
-            run(k);
-          }
-        },
-        tbb::simple_partitioner());
+  // The calling thread starts alone (serial_start); with one worker allowed (-j 1) it does
+  // everything, and the module (its pool, its allocator library) is never loaded.
+  const auto start = std::chrono::steady_clock::now();
+  const bool may_share = !serial_only && worker_count() > 1;
+  int k = 0;
+  for (; k < count && !stop_requested(); ++k) {
+    if (may_share && k > 0 && std::chrono::steady_clock::now() - start > serial_start) break;
+    run(k);
+  }
+  if (k < count && !stop_requested()) {
+    const LoadedModule<brdfbake_parallel_module>& pool = loaded_module<brdfbake_parallel_module>(parallel_spec);
+    if (!pool.table) {  // no module (not installed): the calling thread does the rest
+      for (; k < count && !stop_requested(); ++k) run(k);
+    } else {
+      ModuleRun r{run};
+      pool.table->run(k, count, thread_cap, ModuleRun::body, &r);
+      if (r.failure) std::rethrow_exception(r.failure);
+    }
   }
   throw_if_stopped();
 }
 
 int worker_count() {
   if (serial_only) return 1;
-  return static_cast<int>(std::min<size_t>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-                                           static_cast<size_t>(tbb::this_task_arena::max_concurrency())));
+  const int cores = available_cores();
+  return thread_cap > 0 ? std::min<int>(thread_cap, cores) : cores;
 }
 
-struct WorkerLimit::Tbb {
-  tbb::global_control control;
-};
-
-WorkerLimit::WorkerLimit(int threads) : serial_before_(serial_only) {
+WorkerLimit::WorkerLimit(int threads) : serial_before_(serial_only), cap_before_(thread_cap) {
   if (threads == 1) serial_only = true;
-  else if (threads > 1) tbb_ = std::make_unique<Tbb>(Tbb{{tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads)}});
+  else if (threads > 1) thread_cap = threads;
 }
 
-WorkerLimit::~WorkerLimit() { serial_only = serial_before_; }
+WorkerLimit::~WorkerLimit() { serial_only = serial_before_, thread_cap = cap_before_; }
 
 }  // namespace brdfbake

@@ -21,7 +21,7 @@ hidden() {
     -DCMAKE_DISABLE_FIND_PACKAGE_tomlplusplus=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON "$@"
 }
 hidden -S . -B build >"$work/configure.log" 2>&1 || fail "configuring without the library's dependencies failed (see $work/configure.log)"
-for dep in TBB nlohmann_json OpenEXR libpng; do
+for dep in nlohmann_json OpenEXR libpng; do
   grep -q "brdfbake::brdfbake needs the development files of .*$dep" "$work/configure.log" || fail "the configure message does not name $dep (see $work/configure.log)"
 done
 cmake --build build >"$work/build.log" 2>&1 || fail "building failed (see $work/build.log)"

@@ -3,13 +3,14 @@
 // and stable where methods are known to fail.
 #include <gtest/gtest.h>
 
+#include "brdfbake/integrate/parallel.h"
+
 #include <cmath>
 
 #include "../support/oracles.h"
 #include "bake_support.h"
 #include "kinds/reflection_mc.h"
 
-#include <tbb/global_control.h>
 
 namespace brdfbake {
 namespace {
@@ -140,7 +141,7 @@ TEST(MonteCarlo, SameBitsForAnyThreadCount) {
   const Table a = bake(spec);
   Table b;
   {
-    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const WorkerLimit one(1);
     b = bake(spec);
   }
   EXPECT_EQ(a.values, b.values);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Independent work items run in parallel with oneTBB. Each item writes only its own outputs
-// and computes them in a fixed order, so results are identical for any thread count.
+// Independent work items run in parallel with oneTBB (through brdfbake's oneTBB module, loaded
+// when the work is worth sharing). Each item writes only its own outputs and computes them in a
+// fixed order, so results are identical for any thread count.
 #pragma once
 
 #include <atomic>
@@ -15,20 +16,21 @@ using ProgressFn = std::function<void(double fraction)>;
 
 /// Runs item(i) for i in [0, count), each item as its own task (items may differ a lot in cost),
 /// in a spread order (a stride through [0, count), so that progress samples the whole table),
-/// reporting progress after each item. `weight(i)` (optional) is the relative cost of item i,
+/// reporting progress after each item. The calling thread runs items alone for the first ~3 ms
+/// (what starting the pool costs); what is left then goes to oneTBB's workers. `weight(i)` (optional) is the relative cost of item i,
 /// for a smoother progress line. Throws Interrupted (integrate/cancel.h) if a stop was requested:
 /// the items not started are skipped, and an item may throw it itself (its loops check per texel).
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
                     const std::function<double(int)>& weight = {});
 
-/// How many workers parallel_items may use now: 1 under a one-thread limit, else oneTBB's limit,
-/// at most the cores.
+/// How many workers parallel_items may use now: 1 under a one-thread limit, else the
+/// WorkerLimit's count, at most the cores this process may run on.
 int worker_count();
 
 /// While alive, parallel_items uses at most `threads` workers (0: all cores, no limit). With one,
 /// every item runs on the calling thread and oneTBB is never started (its pool and its allocator
-/// library cost a small bake more than its texels); with more, oneTBB's max_allowed_parallelism
-/// is set. A tbb::global_control of 1 made elsewhere is honoured the same way.
+/// library cost a small bake more than its texels); with more, each run's oneTBB arena has that
+/// many threads.
 class WorkerLimit {
  public:
   explicit WorkerLimit(int threads);
@@ -37,9 +39,8 @@ class WorkerLimit {
   WorkerLimit& operator=(const WorkerLimit&) = delete;
 
  private:
-  struct Tbb;
-  std::unique_ptr<Tbb> tbb_;
   bool serial_before_;
+  int cap_before_;
 };
 
 }  // namespace brdfbake

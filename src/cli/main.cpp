@@ -47,60 +47,97 @@ void catch_stop_signals() {
   for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &stop, nullptr);
 }
 
+/// Every verb's options, filled by CLI11.
+struct Options {
+  BakeOptions bake;
+  InspectOptions inspect;
+  PreviewCommand preview;
+  DiffCommand diff;
+  ChartCommand chart;
+};
+
+void add_bake_options(CLI::App* bake, BakeOptions& o) {
+  bake->add_option("recipe", o.recipe, "Recipe file (TOML)")->capture_default_str();
+  bake->add_option("--preset", o.preset, "Bake the engine preset NAME (configs/presets/NAME.toml); 'list' lists them")
+      ->type_name("NAME");
+  bake->add_option("-o,--output", o.output_dir, "Output directory (overrides the recipe's [output] dir)");
+  bake->add_option("-j,--threads", o.threads, "Worker threads (0, the default: all cores)");
+  // One name per --only, so that `--only dfg RECIPE` leaves RECIPE the recipe.
+  bake->add_option("--only", o.only, "Bake only the table NAME (repeatable: --only a --only b)")->type_name("NAME")->allow_extra_args(false);
+  bake->add_flag("-q,--quiet", o.quiet, "No progress line and no summary");
+  bake->add_option("--report", o.report, "Write a JSON report of the bake to FILE")->type_name("FILE");
+  bake->add_option("--check", o.check, "Bake in memory and diff against the golden files in DIR (exit 0 equal, 1 different)")
+      ->type_name("DIR");
+  bake->add_flag("--update", o.update, "With --check DIR: write this bake's files into DIR (created if missing), saying how each changed");
+  bake->add_flag("--list-outputs", o.list_outputs, "Print the files this bake would write, one a line, and bake nothing");
+  add_tolerance_options(bake, o.tolerance);
+  add_colour_options(bake, o.preview);
+}
+
+void add_inspect_options(CLI::App* inspect, InspectOptions& o) {
+  inspect->add_option("file", o.file, "EXR or KTX2 file, or any image OpenImageIO reads")->required();
+  inspect->add_flag("--json", o.json, "Print JSON");
+}
+
+void add_preview_options(CLI::App* preview, PreviewCommand& o) {
+  preview->add_option("file", o.file, "EXR or KTX2 file")->required();
+  preview->add_option("-o,--output", o.output, "Output PNG (must end in .preview.png)");
+  add_colour_options(preview, o.preview);
+}
+
+void add_diff_options(CLI::App* diff, DiffCommand& o) {
+  diff->add_option("golden", o.golden, "Golden file or directory")->required();
+  diff->add_option("new", o.candidate, "New file or directory")->required();
+  add_tolerance_options(diff, o.tolerance);
+  add_mapping_options(diff, o.mapping);
+  diff->add_flag("--json", o.json, "Print the report as JSON");
+  diff->add_option("--heatmap", o.heatmap, "Write a colour-managed heatmap of |difference| (red: beyond tolerance)")->type_name("OUT.png");
+}
+
+void add_chart_options(CLI::App* chart, ChartCommand& o) {
+  chart->add_option("-o,--output", o.output_dir, "Output directory")->capture_default_str();
+  chart->add_option("-j,--threads", o.threads, "Worker threads (0, the default: all cores)");
+  chart->add_option("--budget-ms", o.budget_ms, "Skip ladder steps predicted to take longer")->capture_default_str();
+  chart->add_flag("--quick", o.quick, "Small tables and short ladders");
+  chart->add_option("--repeats", o.repeats, "Bakes per point: the chart shows their median time and range (default 5, 3 with --quick)")
+      ->check(CLI::Range(1, 1000));
+  chart->add_flag_callback("--no-plot", [&o] { o.plot = false; }, "Do not draw the PNG/SVG chart (write the CSV only)");
+  chart->add_flag("-q,--quiet", o.quiet, "No progress messages");
+}
+
+/// The verbs, each with the function that gives it its options.
+struct Verb {
+  const char* name;
+  const char* description;
+  void (*add_options)(CLI::App*, Options&);
+};
+
+const Verb verbs[] = {
+    {"bake", "Bake the tables of a recipe into image files", [](CLI::App* c, Options& o) { add_bake_options(c, o.bake); }},
+    {"inspect", "Print what a table file holds (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO)",
+     [](CLI::App* c, Options& o) { add_inspect_options(c, o.inspect); }},
+    {"preview", "Write a colour-managed PNG preview of a table file", [](CLI::App* c, Options& o) { add_preview_options(c, o.preview); }},
+    {"diff", "Compare table files (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO) or directories with golden copies",
+     [](CLI::App* c, Options& o) { add_diff_options(c, o.diff); }},
+    {"chart", "Chart speed against accuracy for every integration method", [](CLI::App* c, Options& o) { add_chart_options(c, o.chart); }},
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"brdfbake: bakes BRDF lookup tables (split-sum DFG, energy compensation, Smith masking)"};
   app.set_version_flag("--version", std::string("brdfbake ") + brdfbake::version);
   app.require_subcommand(1);
-  BakeOptions bake_options;
-  CLI::App* bake = app.add_subcommand("bake", "Bake the tables of a recipe into image files");
-  bake->add_option("recipe", bake_options.recipe, "Recipe file (TOML)")->capture_default_str();
-  bake->add_option("--preset", bake_options.preset, "Bake the engine preset NAME (configs/presets/NAME.toml); 'list' lists them")
-      ->type_name("NAME");
-  bake->add_option("-o,--output", bake_options.output_dir, "Output directory (overrides the recipe's [output] dir)");
-  bake->add_option("-j,--threads", bake_options.threads, "Worker threads (0, the default: all cores)");
-  // One name per --only, so that `--only dfg RECIPE` leaves RECIPE the recipe.
-  bake->add_option("--only", bake_options.only, "Bake only the table NAME (repeatable: --only a --only b)")
-      ->type_name("NAME")
-      ->allow_extra_args(false);
-  bake->add_flag("-q,--quiet", bake_options.quiet, "No progress line and no summary");
-  bake->add_option("--report", bake_options.report, "Write a JSON report of the bake to FILE")->type_name("FILE");
-  bake->add_option("--check", bake_options.check, "Bake in memory and diff against the golden files in DIR (exit 0 equal, 1 different)")
-      ->type_name("DIR");
-  bake->add_flag("--update", bake_options.update,
-                  "With --check DIR: write this bake's files into DIR (created if missing), saying how each changed");
-  bake->add_flag("--list-outputs", bake_options.list_outputs, "Print the files this bake would write, one a line, and bake nothing");
-  add_tolerance_options(bake, bake_options.tolerance);
-  add_colour_options(bake, bake_options.preview);
-  InspectOptions inspect_options;
-  CLI::App* inspect = app.add_subcommand("inspect", "Print what a table file holds (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO)");
-  inspect->add_option("file", inspect_options.file, "EXR or KTX2 file, or any image OpenImageIO reads")->required();
-  inspect->add_flag("--json", inspect_options.json, "Print JSON");
-  PreviewCommand preview_options;
-  CLI::App* preview = app.add_subcommand("preview", "Write a colour-managed PNG preview of a table file");
-  preview->add_option("file", preview_options.file, "EXR or KTX2 file")->required();
-  preview->add_option("-o,--output", preview_options.output, "Output PNG (must end in .preview.png)");
-  add_colour_options(preview, preview_options.preview);
-  DiffCommand diff_options;
-  CLI::App* diff = app.add_subcommand("diff", "Compare table files (EXR, KTX2; PNG, TIFF, HDR, DDS, ... through OpenImageIO) or directories with golden copies");
-  diff->add_option("golden", diff_options.golden, "Golden file or directory")->required();
-  diff->add_option("new", diff_options.candidate, "New file or directory")->required();
-  add_tolerance_options(diff, diff_options.tolerance);
-  add_mapping_options(diff, diff_options.mapping);
-  diff->add_flag("--json", diff_options.json, "Print the report as JSON");
-  diff->add_option("--heatmap", diff_options.heatmap, "Write a colour-managed heatmap of |difference| (red: beyond tolerance)")
-      ->type_name("OUT.png");
-  ChartCommand chart_options;
-  CLI::App* chart = app.add_subcommand("chart", "Chart speed against accuracy for every integration method");
-  chart->add_option("-o,--output", chart_options.output_dir, "Output directory")->capture_default_str();
-  chart->add_option("-j,--threads", chart_options.threads, "Worker threads (0, the default: all cores)");
-  chart->add_option("--budget-ms", chart_options.budget_ms, "Skip ladder steps predicted to take longer")->capture_default_str();
-  chart->add_flag("--quick", chart_options.quick, "Small tables and short ladders");
-  chart->add_option("--repeats", chart_options.repeats, "Bakes per point: the chart shows their median time and range (default 5, 3 with --quick)")
-      ->check(CLI::Range(1, 1000));
-  chart->add_flag_callback("--no-plot", [&] { chart_options.plot = false; }, "Do not draw the PNG/SVG chart (write the CSV only)");
-  chart->add_flag("-q,--quiet", chart_options.quiet, "No progress messages");
+  // Only the verb named first gets its options (CLI11 spends ~10k instructions on each, a tenth of
+  // a small bake's start-up); every verb gets them when the first argument names none (--help).
+  Options options;
+  const bool named = argc > 1 && std::any_of(std::begin(verbs), std::end(verbs), [&](const Verb& v) { return argv[1] == std::string(v.name); });
+  CLI::App* sub[std::size(verbs)];
+  for (size_t v = 0; v < std::size(verbs); ++v) {
+    sub[v] = app.add_subcommand(verbs[v].name, verbs[v].description);
+    if (!named || argv[1] == std::string(verbs[v].name)) verbs[v].add_options(sub[v], options);
+  }
+  CLI::App *bake = sub[0], *inspect = sub[1], *preview = sub[2], *diff = sub[3];
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
     std::cerr << "brdfbake: " << unknown << "\n";
     return 2;
@@ -117,11 +154,11 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write like a full disk, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   try {
-    const int code = bake->parsed()      ? run_bake(bake_options, bake)
-                     : inspect->parsed() ? run_inspect(inspect_options)
-                     : preview->parsed() ? run_preview(preview_options)
-                     : diff->parsed()    ? run_diff(diff_options)
-                                         : run_chart(chart_options);
+    const int code = bake->parsed()      ? run_bake(options.bake, bake)
+                     : inspect->parsed() ? run_inspect(options.inspect)
+                     : preview->parsed() ? run_preview(options.preview)
+                     : diff->parsed()    ? run_diff(options.diff)
+                                         : run_chart(options.chart);
     // A stop the verb did not check for (it came after its last check) still ends the process as
     // the signal asked: its result is not what was asked for.
     brdfbake::throw_if_stopped();

@@ -31,8 +31,10 @@ constexpr ModuleSpec parallel_spec{"libbrdfbake_tbb.so", "BRDFBAKE_PARALLEL_MODU
 /// How long the calling thread works alone before the rest of the items go to the pool: about what
 /// loading the module and starting oneTBB's threads costs (~2 ms measured for a 2x2 bake), so that
 /// a table done sooner never starts them, and one that is not loses at most this much of its
-/// parallel time. Which thread runs an item changes no value (see parallel.h).
+/// parallel time, once per process: after the first hand-over the pool is running, and later
+/// tables share from their first item. Which thread runs an item changes no value (see parallel.h).
 constexpr std::chrono::microseconds serial_start{3000};
+std::atomic<bool> pool_running{false};
 
 /// The stride of the order items run in: coprime with `count` and near count / golden ratio, so
 /// that the items done at any moment sample every part of the table alike, and the ETA drawn from
@@ -97,7 +99,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   const auto start = std::chrono::steady_clock::now();
   const bool may_share = !serial_only && worker_count() > 1;
   int k = 0;
-  for (; k < count && !stop_requested(); ++k) {
+  for (; k < count && !stop_requested() && !(may_share && pool_running); ++k) {
     if (may_share && k > 0 && std::chrono::steady_clock::now() - start > serial_start) break;
     run(k);
   }
@@ -107,6 +109,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
       for (; k < count && !stop_requested(); ++k) run(k);
     } else {
       ModuleRun r{run};
+      pool_running = true;
       pool.table->run(k, count, thread_cap, ModuleRun::body, &r);
       if (r.failure) std::rethrow_exception(r.failure);
     }

@@ -35,17 +35,21 @@ Record run_items(int count, int ms) {
   return r;
 }
 
+// First in the file: once a process has started the pool, later runs share from their first item
+// (ctest runs each test in a process of its own).
+TEST(ParallelItems, ShortWorkStaysOnTheCallingThread) {
+  const Record r = run_items(3, 0);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(r.runs[i], 1) << i;
+  EXPECT_EQ(r.threads, std::set<std::thread::id>{std::this_thread::get_id()});
+}
+
 TEST(ParallelItems, WorkLongerThanThePoolsStartGoesToTheWorkersEachItemOnce) {
   if (worker_count() < 2) GTEST_SKIP() << "one core";
   const Record r = run_items(40, 1);  // ~40 ms of work: past the 3 ms the caller works alone
   for (int i = 0; i < 40; ++i) EXPECT_EQ(r.runs[i], 1) << i;
   EXPECT_GE(r.threads.size(), 2u);
-}
-
-TEST(ParallelItems, ShortWorkStaysOnTheCallingThread) {
-  const Record r = run_items(3, 0);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(r.runs[i], 1) << i;
-  EXPECT_EQ(r.threads, std::set<std::thread::id>{std::this_thread::get_id()});
+  const Record again = run_items(3, 0);  // the pool runs now: even short work is shared at once
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(again.runs[i], 1) << i;
 }
 
 TEST(ParallelItems, AOneThreadLimitKeepsEverythingOnTheCallingThread) {

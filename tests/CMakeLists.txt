@@ -25,7 +25,7 @@ endfunction()
 include(GoogleTest)
 brdfbake_test(physics_test physics/ggx_test.cpp physics/beckmann_test.cpp physics/fresnel_test.cpp)
 brdfbake_test(integrate_test integrate/smith_lambda_test.cpp integrate/point_sets_test.cpp integrate/fixed_math_test.cpp
-  integrate/parallel_test.cpp)
+  integrate/parallel_test.cpp integrate/gauss_legendre_test.cpp)
 brdfbake_test(tables_test tables/dfg_test.cpp tables/energy_test.cpp tables/g1_test.cpp
               tables/dfg_independent_test.cpp tables/reflection_test.cpp
               tables/monte_carlo_test.cpp tables/auto_test.cpp tables/storage_test.cpp

@@ -19,8 +19,12 @@ Rule1D compute_gauss_legendre(int n) {
   r.w.resize(n);
   for (int i = 0; i < n; ++i) {
     // Tricomi's initial guess for the i-th root of P_n on [-1, 1], then Newton to convergence.
+    // The test |dz| < 1e-17 is rarely met in double: the iterates end in a cycle of two values a
+    // rounding apart, and the loop ran all 100 iterations for most roots (a fifth of a small
+    // bake's start-up). Once z repeats the value of two iterations before, the 100th iterate is
+    // known by parity: the same bits, without the iterations.
     double z = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 0;
+    double dp = 0, before_last = NAN, last = z;
     for (int iter = 0; iter < 100; ++iter) {
       double p0 = 1, p1 = z;
       for (int k = 2; k <= n; ++k) {
@@ -32,6 +36,11 @@ Rule1D compute_gauss_legendre(int n) {
       const double dz = p1 / dp;
       z -= dz;
       if (std::abs(dz) < 1e-17) break;
+      if (z == before_last) {  // z_{iter+1} == z_{iter-1}: z_100 is one of the two
+        if ((100 - (iter + 1)) % 2 != 0) z = last;
+        break;
+      }
+      before_last = last, last = z;
     }
     // Recompute the derivative at the converged root for the weight 2 / ((1 - z^2) P_n'(z)^2).
     double p0 = 1, p1 = z;

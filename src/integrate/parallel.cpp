@@ -31,7 +31,7 @@ constexpr ModuleSpec parallel_spec{"libbrdfbake_tbb.so", "BRDFBAKE_PARALLEL_MODU
 /// How long the calling thread works alone before the rest of the items go to the pool: about what
 /// loading the module and starting oneTBB's threads costs (~2 ms measured for a 2x2 bake), so that
 /// a table done sooner never starts them, and one that is not loses at most this much of its
-/// parallel time, once per process: after the first hand-over the pool is running, and later
+/// parallel time (usually one item's: the pace of the first items tells), once per process: after the first hand-over the pool is running, and later
 /// tables share from their first item. Which thread runs an item changes no value (see parallel.h).
 constexpr std::chrono::microseconds serial_start{3000};
 std::atomic<bool> pool_running{false};
@@ -100,7 +100,10 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   const bool may_share = !serial_only && worker_count() > 1;
   int k = 0;
   for (; k < count && !stop_requested() && !(may_share && pool_running); ++k) {
-    if (may_share && k > 0 && std::chrono::steady_clock::now() - start > serial_start) break;
+    // Hand over once the items done so far say the whole run would take longer than serial_start
+    // (a 128 x 128 DFG after its first column), and in any case after serial_start.
+    const auto elapsed = std::chrono::steady_clock::now() - start;
+    if (may_share && k > 0 && (elapsed > serial_start || elapsed / k * count > serial_start)) break;
     run(k);
   }
   if (k < count && !stop_requested()) {

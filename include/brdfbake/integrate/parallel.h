@@ -16,8 +16,9 @@ using ProgressFn = std::function<void(double fraction)>;
 
 /// Runs item(i) for i in [0, count), each item as its own task (items may differ a lot in cost),
 /// in a spread order (a stride through [0, count), so that progress samples the whole table),
-/// reporting progress after each item. The calling thread runs items alone for the first ~3 ms
-/// (what starting the pool costs); what is left then goes to oneTBB's workers. `weight(i)` (optional) is the relative cost of item i,
+/// reporting progress after each item. The calling thread runs items alone until their pace says
+/// the run would take longer than ~3 ms (what starting the pool costs), or for 3 ms at most;
+/// what is left then goes to oneTBB's workers. `weight(i)` (optional) is the relative cost of item i,
 /// for a smoother progress line. Throws Interrupted (integrate/cancel.h) if a stop was requested:
 /// the items not started are skipped, and an item may throw it itself (its loops check per texel).
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,

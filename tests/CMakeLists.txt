@@ -77,4 +77,10 @@ target_link_libraries(c_header_test PRIVATE PkgConfig::OPENEXR)
 add_subdirectory(install)
 
 # The layers: no include points up (tests/layers/check_layers.py prints the edges).
+# The start-up cost the tool avoids (tests/startup/linked_libraries_test.sh): only where it links
+# its C++ runtime statically.
+if(BRDFBAKE_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME startup.linked_libraries COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/startup/linked_libraries_test.sh
+    $<TARGET_FILE:brdfbake> ${CMAKE_CURRENT_BINARY_DIR}/startup_work)
+endif()
 add_test(NAME layers.include_graph COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,8 @@
 //   sheen_g1_bench sheen gltf-fit|ashikhmin|smith SIZE [REPS] [finest]
 // With `finest`, the sheen reference is the finest level's table (for sizes whose tanh-sinh
 // reference takes too long); the finest level's own line then shows 0. Environment: BENCH_LEVEL
-// runs one level only; BENCH_REF_FILE caches the finest table's values; BENCH_SHOW=1 lists the
+// runs one level only; BENCH_REF_FILE caches the finest table's values, BENCH_TRUTH_FILE the
+// tanh-sinh references; BENCH_SHOW=1 lists the
 // texels whose estimate is below their true error, BENCH_SHOW=2 with sheen's tanh-sinh there too;
 // BENCH_MAX=1 names the texel of the largest estimate.
 #include <tbb/global_control.h>
@@ -102,28 +103,43 @@ std::vector<double> reference_of(const Job& s, const Table& t) {
   return ref;
 }
 
-/// The finest level's values, cached in the file BENCH_REF_FILE names, if set (bake and write it
-/// when it does not exist yet), for repeated runs at one level (BENCH_LEVEL).
-std::vector<double> finest_values(Job s) {
-  const char* file = std::getenv("BENCH_REF_FILE");
-  std::vector<double> ref;
+/// Per-texel values cached in the file the environment variable `variable` names, if set: read
+/// from it when it exists, else computed by `compute` and written to it.
+template <class F>
+std::vector<double> cached(const char* variable, F compute) {
+  const char* file = std::getenv(variable);
+  std::vector<double> values;
   if (file) {
     if (FILE* f = std::fopen(file, "rb")) {
       double x;
-      while (std::fread(&x, sizeof x, 1, f) == 1) ref.push_back(x);
+      while (std::fread(&x, sizeof x, 1, f) == 1) values.push_back(x);
       std::fclose(f);
-      return ref;
+      return values;
     }
   }
-  s.quadrature_level = Level::finest;
-  const Table t = bake(s);
-  for (size_t k = 0; k < t.values.size(); k += t.channel_count()) ref.push_back(t.values[k]);
+  values = compute();
   if (file) {
     FILE* f = std::fopen(file, "wb");
-    std::fwrite(ref.data(), sizeof(double), ref.size(), f);
+    std::fwrite(values.data(), sizeof(double), values.size(), f);
     std::fclose(f);
   }
-  return ref;
+  return values;
+}
+
+/// reference_of, cached in BENCH_TRUTH_FILE: the tanh-sinh references of a table take minutes.
+std::vector<double> cached_reference(const Job& s, const Table& t) {
+  return cached("BENCH_TRUTH_FILE", [&] { return reference_of(s, t); });
+}
+
+/// The finest level's values, cached in BENCH_REF_FILE, for repeated runs at one level (BENCH_LEVEL).
+std::vector<double> finest_values(Job s) {
+  return cached("BENCH_REF_FILE", [&] {
+    s.quadrature_level = Level::finest;
+    const Table t = bake(s);
+    std::vector<double> ref;
+    for (size_t k = 0; k < t.values.size(); k += t.channel_count()) ref.push_back(t.values[k]);
+    return ref;
+  });
 }
 
 }  // namespace
@@ -157,7 +173,7 @@ int main(int argc, char** argv) {
       t = bake(s);
       best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
-    if (ref.empty()) ref = reference_of(s, t);
+    if (ref.empty()) ref = cached_reference(s, t);
     const Accuracy a = accuracy(t, ref, 0);
     std::printf("%-12s %9.5f  %9.2e  %9.2e  %8.2f  %9d  %8.2f\n", std::string(name(level)).c_str(), best / (size * size),
                 a.true_error, a.estimate, a.estimate / a.true_error, a.unbounded, a.worst);

@@ -34,8 +34,21 @@
 // estimate fell below the true error). Before issue 15 the estimate was the difference to the
 // second order alone, the lower order's error: 60-8000x the value's. mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
 // branch-free with fixed_math's exp and log1p, so it vectorises.
+//
+// That is the rule for gltf_fit and smith. Ashikhmin's W is rational and analytic on [0, 1]
+// (its pole sits at n.l = -mu / (1 - mu)), so its E is integrated over the half vector instead
+// (kinds/sheen_half_vector.h), where D's cone is the fixed point h = n: three orders one step above
+// these (half_vector_orders), each in theta and phi alike, and per theta panel the same
+// half_rate_error. At the full rate (geometric_error) or with the factor 2 or 4, 1-98 texels of the
+// 16 x 16 table were unbounded per level against tanh-sinh (D = sin^k is an exponential in theta,
+// and at r ~ 0.02 the 10- and 8-node rules erred alike by 5e-12); with 8 none.
+// gltf_fit over the half vector was measured and left: the fit's branch points at n.l = 0 and 1
+// (x^c and (1 - x)^c, c ~ 0.2), its C1 mirror at n.l = 1/2 and the clamp's kinks are curves in h
+// that each need phi and theta grading, and Lambda_fit costs three transcendentals per (theta,
+// phi) node: 110-740 us per texel against the light-space rule's ~300.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cmath>
@@ -50,12 +63,19 @@
 #include "integrate/smith_lambda.h"
 #include "integrate/vector_clones.h"
 #include "physics/charlie.h"
+#include "kinds/sheen_half_vector.h"
 #include "tables/keys.h"
 #include "brdfbake/tables/kind.h"
 
 namespace brdfbake {
 
 namespace {
+
+using sheen_half_vector::PhiRule;
+using sheen_half_vector::level_for_distance;
+using sheen_half_vector::max_phi_levels;
+using sheen_half_vector::phi_block;
+using sheen_half_vector::phi_rules;
 
 /// The value's order and the two lower ones of the estimate (geometric_error).
 constexpr int orders = 3;
@@ -71,50 +91,10 @@ struct SheenOrder {
 constexpr PerLevel<SheenOrder> sheen_orders{{{6, 4, 2}, 2},   {{8, 6, 4}, 3},    {{8, 6, 4}, 3},
                                             {{10, 7, 4}, 4}, {{12, 9, 6}, 6}, {{16, 12, 8}, 8}};
 
-/// Nodes of the phi rule evaluated together: a fixed block, so that the loop over it vectorises
-/// the same way at every vector width and the sum over it runs in node order.
-constexpr int phi_block = 8;
-
-/// The phi rule on [0, pi] with its weights doubled (phi and -phi): cos^2(phi / 2) per node,
-/// padded to whole blocks with weight 0.
-struct PhiRule {
-  std::vector<double> cos2_half, weight;
-};
-
-/// Deepest grading of the phi panels towards pi: nodes closer to the cone than pi / 2^20 use it.
-constexpr int max_phi_levels = 20;
-
-/// phi rules graded towards pi, by level: level L has panels down to width pi / 2^L (level 0:
-/// one panel, for nodes whose integrand is analytic at least pi / 4 away from the real axis).
-std::vector<PhiRule> phi_rules(int n) {
-  std::vector<PhiRule> rules;
-  for (int level = 0; level <= max_phi_levels; ++level) {  // level 0: [0, pi]; 1: halves; ...
-    const Rule1D r = composite(gauss_legendre(n), graded_panels(0, pi, pi, std::ldexp(pi, -level), pi / std::min(2, level + 1)));
-    PhiRule p;
-    for (int i = 0; i < r.size(); ++i) {
-      const double c = std::cos(r.x[i] / 2);
-      p.cos2_half.push_back(c * c);
-      p.weight.push_back(2 * r.w[i]);
-    }
-    while (p.weight.size() % phi_block) p.cos2_half.push_back(p.cos2_half.back()), p.weight.push_back(0);
-    rules.push_back(std::move(p));
-  }
-  return rules;
-}
-
-/// The grading a node needs. In phi, D = c (H / (H + Z))^(k/2) with H = a + b cos^2(phi/2) has
-/// branch points at phi = pi +- i d: H + Z = 0 at d = 2 asinh(sqrt((a + Z) / b)) (v and l both
-/// grazing, h swinging from the horizon to the normal), and, in rows with a cone (cone_row),
-/// H = 0 at d = 2 asinh(sqrt(a / b)). The finest panel must be ~ d; a single panel serves d >= pi / 4.
-/// This is the level whose finest panel is ~ d.
-int level_for_distance(double d) {
-  // ceil(log2(x)) read off x's bits (x is normal: d is below ~100): x = (1 + f) 2^(E - 1023),
-  // so the ceiling is E - 1023, plus 1 unless x is a power of two (f = 0). A libm log2 per node
-  // was 6.5% of the bake, frexp 1.5%.
-  const uint64_t bits = std::bit_cast<uint64_t>(pi / (2 * d + 1e-300));
-  const int e = static_cast<int>(bits >> 52) - 1023 + ((bits & ((uint64_t{1} << 52) - 1)) != 0);
-  return std::clamp(e, 0, max_phi_levels);
-}
+/// The orders of the half-vector rule (ashikhmin), in theta and phi alike, at each level: one step
+/// above the light-space rule's, so that its estimate stays below the ladder's (expected_error).
+constexpr PerLevel<SheenOrder> half_vector_orders{{{8, 6, 4}, 0},   {{10, 8, 6}, 0},   {{10, 8, 6}, 0},
+                                                  {{12, 9, 6}, 0}, {{14, 11, 8}, 0}, {{18, 14, 10}, 0}};
 
 /// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a
 /// Gauss-Legendre panel of width w errs by ~ w^p relative to the panel's value, so reaching
@@ -356,7 +336,7 @@ struct TexelRules {
 
 /// E and its estimate at one texel with mu in (0, 1]. In a row with a cone, the panels within half
 /// their width of mu, and the panels holding a kink of W, are replaced by panel_nodes.
-Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
+Estimate<1> light_space_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
   const double s = std::sqrt(sin2_of(v.mu));
   double sum = 0, error = 0, lambda_part = 0, part[orders];
   // P(mu_l) ~ |mu_l - mu|^(k + 1) integrates to a singular part ~ w^(k + 2): the level's halvings
@@ -393,10 +373,42 @@ Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules
   }
   Estimate<1> e;
   e.value[0] = row.norm * sum;
-  // Two orders, Lambda's own estimate carried through dW/dLambda, rounding, and 2^-80 (8e-25)
-  // absolute: in rows of r < 0.004, whose narrow lobe meets few light directions at some views, E
-  // falls to 1e-24-1e-40, which the rules do not resolve relatively (draft erred by 2e-3 of it).
-  e.error[0] = row.norm * (error + lambda_part) + 64 * 0x1p-53 * e.value[0] + 0x1p-80;
+  // Three orders, and Lambda's own estimate carried through dW/dLambda.
+  e.error[0] = row.norm * (error + lambda_part);
+  return e;
+}
+
+/// E over the whole hemisphere by the half-vector rule (sheen_half_vector.h, Ashikhmin's W), its
+/// estimate per theta panel from the three orders.
+Estimate<1> half_vector_texel(const Row& row, const TexelRules& rules, double mu) {
+  namespace hv = sheen_half_vector;
+  hv::Texel tx;
+  tx.mu = mu, tx.s = std::sqrt(sin2_of(mu)), tx.theta_v = std::atan2(tx.s, mu), tx.k = 1 / row.r, tx.norm = row.norm;
+  tx.x_singular = mu < 1 ? -mu / (1 - mu) : -HUGE_VAL;
+  hv::Scratch scratch;
+  double sum = 0, error = 0;
+  for (const hv::ThetaPanel& p : hv::theta_panels(hv::theta_breaks(tx), tx.k, tx.norm)) {
+    double part[orders];
+    for (int k = 0; k < orders; ++k) part[k] = hv::theta_panel_integral(tx, rules.phi[k], row.n[k], p, scratch);
+    sum += part[0];
+    error += half_rate_error(std::abs(part[0] - part[1]), std::abs(part[1] - part[2]), 0x1p-50 * std::abs(part[0]));
+  }
+  Estimate<1> e;
+  // Rounding of the thousands of terms (192 ulp more than sheen_texel's 64: at finest the true
+  // error reached 2.7 times those 64), and 2^-60 (8.7e-19) absolute: at r < 0.01 and mu near 1 E
+  // falls to ~1e-11, which the coarse orders resolve only to ~1e-9 of it.
+  e.value[0] = sum, e.error[0] = error + 192 * 0x1p-53 * sum + 0x1p-60;
+  return e;
+}
+
+/// E and its estimate at one texel with mu in (0, 1]: ashikhmin over the half vector, the others
+/// over the light direction.
+Estimate<1> sheen_texel(const Job& spec, const Row& row, const TexelRules& rules, const ViewTerms& v) {
+  Estimate<1> e = spec.visibility == SheenVisibility::ashikhmin ? half_vector_texel(row, rules, v.mu) : light_space_texel(spec, row, rules, v);
+  // Rounding, and 2^-80 (8e-25) absolute: in rows of r < 0.004, whose narrow lobe meets few light
+  // directions at some views, E falls to 1e-24-1e-40, which the rules do not resolve relatively
+  // (draft erred by 2e-3 of it).
+  e.error[0] = e.error[0] + 64 * 0x1p-53 * e.value[0] + 0x1p-80;
   return e;
 }
 
@@ -447,6 +459,19 @@ void describe(Table& t, const Job& spec, const SheenOrder& o) {
                                 "((1.0 + lambdaSheen(NdotV, alphaG) + lambdaSheen(NdotL, alphaG)) * (4.0 * NdotV * "
                                 "NdotL)), 0.0, 1.0);\"";
   t.method = "quadrature";
+  if (spec.visibility == SheenVisibility::ashikhmin) {
+    t.attributes.push_back(
+        {"method", "E_sheen = integral f (n.l) dl with " + vis + "; D = Charlie (Estevez & Kulla 2017), width r = the "
+                   "roughness parameter; over the half vector, dl = 4 (v.h) dh (Walter et al. 2007): Gauss-Legendre in "
+                   "theta_h on panels split where n.l = 0 enters the phi range, graded towards them and towards the cone "
+                   "at h = n, the end panels mapped by u^2, times Gauss-Legendre in phi_h on [0, phi_max(theta_h)] graded "
+                   "away from V's pole; value at " + std::to_string(o.n[0]) + " x " + std::to_string(o.n[0]) +
+                   " nodes per panel, error estimate = per theta panel, the value's differences from the same panels at " +
+                   std::to_string(o.n[1]) + " and " + std::to_string(o.n[2]) +
+                   " nodes extrapolated at half their contraction rate, + rounding; n.v = 0 and r = 0 in closed form (level " +
+                   name(spec.level()) + ")"});
+    return;
+  }
   t.attributes.push_back(
       {"method", "E_sheen = integral f (n.l) dl with " + vis + "; D = Charlie (Estevez & Kulla 2017), " +
                      "width r = the roughness parameter; Gauss-Legendre in n.l on panels graded towards 0 "
@@ -465,7 +490,7 @@ Table bake(const Job& spec, const ProgressFn& progress) {
                        {job_mu_axis(spec), job_roughness_axis(spec, spec.size[1])},
                        {{"E", "Charlie sheen directional albedo with F = 1: integral of f_sheen(v, l) n.l dl (visibility " +
                                   name(spec.visibility) + ")"}});
-  const SheenOrder& o = sheen_orders[spec.level()];
+  const SheenOrder o = spec.visibility == SheenVisibility::ashikhmin ? half_vector_orders[spec.level()] : sheen_orders[spec.level()];
   TexelRules rules;
   for (int k = 0; k < orders; ++k) rules.phi[k] = phi_rules(o.n[k]), rules.bary[k] = barycentric_weights(o.n[k]);
   rules.cone_levels = o.cone_levels;

@@ -37,11 +37,14 @@
 //
 // That is the rule for gltf_fit and smith. Ashikhmin's W is rational and analytic on [0, 1]
 // (its pole sits at n.l = -mu / (1 - mu)), so its E is integrated over the half vector instead
-// (kinds/sheen_half_vector.h), where D's cone is the fixed point h = n: three orders one step above
-// these (half_vector_orders), each in theta and phi alike, and per theta panel the same
-// half_rate_error. At the full rate (geometric_error) or with the factor 2 or 4, 1-98 texels of the
-// 16 x 16 table were unbounded per level against tanh-sinh (D = sin^k is an exponential in theta,
-// and at r ~ 0.02 the 10- and 8-node rules erred alike by 5e-12); with 8 none.
+// (kinds/sheen_half_vector.h), where D's cone is the fixed point h = n, and its estimate is, per
+// theta panel, the difference to the same panels at two nodes fewer in theta and phi
+// (half_vector_orders): the lower order's error, 7-900 times the value's on the 16 x 16 table.
+// The three orders' extrapolation was tried and left: with half_rate_error's factor 2, 4 and 8,
+// geometric_error, and steps of 1, 2 and 3, 1-98 texels of the 16 x 16 or the 6 x 6 table were
+// unbounded against tanh-sinh at some level (D = sin^k is an exponential in theta, and single
+// orders err anomalously: at mu = 0.58, r = 0.17 the 10-node rule erred by 1.6e-12, the 11-node
+// one by 5e-14).
 // gltf_fit over the half vector was measured and left: the fit's branch points at n.l = 0 and 1
 // (x^c and (1 - x)^c, c ~ 0.2), its C1 mirror at n.l = 1/2 and the clamp's kinks are curves in h
 // that each need phi and theta grading, and Lambda_fit costs three transcendentals per (theta,
@@ -91,10 +94,12 @@ struct SheenOrder {
 constexpr PerLevel<SheenOrder> sheen_orders{{{6, 4, 2}, 2},   {{8, 6, 4}, 3},    {{8, 6, 4}, 3},
                                             {{10, 7, 4}, 4}, {{12, 9, 6}, 6}, {{16, 12, 8}, 8}};
 
-/// The orders of the half-vector rule (ashikhmin), in theta and phi alike, at each level: one step
-/// above the light-space rule's, so that its estimate stays below the ladder's (expected_error).
-constexpr PerLevel<SheenOrder> half_vector_orders{{{8, 6, 4}, 0},   {{10, 8, 6}, 0},   {{10, 8, 6}, 0},
-                                                  {{12, 9, 6}, 0}, {{14, 11, 8}, 0}, {{18, 14, 10}, 0}};
+/// The orders of the half-vector rule (ashikhmin), in theta and phi alike, at each level: the value
+/// and the estimate's order, two below (half_vector_texel; the third entry, unused, repeats it),
+/// the estimate's order as high as the light-space value's, so that the estimate stays below the
+/// ladder (expected_error).
+constexpr PerLevel<SheenOrder> half_vector_orders{{{8, 6, 6}, 0},    {{10, 8, 8}, 0},   {{10, 8, 8}, 0},
+                                                  {{12, 10, 10}, 0}, {{14, 12, 12}, 0}, {{18, 16, 16}, 0}};
 
 /// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a
 /// Gauss-Legendre panel of width w errs by ~ w^p relative to the panel's value, so reaching
@@ -378,8 +383,8 @@ Estimate<1> light_space_texel(const Job& spec, const Row& row, const TexelRules&
   return e;
 }
 
-/// E over the whole hemisphere by the half-vector rule (sheen_half_vector.h, Ashikhmin's W), its
-/// estimate per theta panel from the three orders.
+/// E over the whole hemisphere by the half-vector rule (sheen_half_vector.h, Ashikhmin's W) and its
+/// estimate.
 Estimate<1> half_vector_texel(const Row& row, const TexelRules& rules, double mu) {
   namespace hv = sheen_half_vector;
   hv::Texel tx;
@@ -387,11 +392,11 @@ Estimate<1> half_vector_texel(const Row& row, const TexelRules& rules, double mu
   tx.x_singular = mu < 1 ? -mu / (1 - mu) : -HUGE_VAL;
   hv::Scratch scratch;
   double sum = 0, error = 0;
+  // Panel by panel: the value and its difference to the estimate's order.
   for (const hv::ThetaPanel& p : hv::theta_panels(hv::theta_breaks(tx), tx.k, tx.norm)) {
-    double part[orders];
-    for (int k = 0; k < orders; ++k) part[k] = hv::theta_panel_integral(tx, rules.phi[k], row.n[k], p, scratch);
-    sum += part[0];
-    error += half_rate_error(std::abs(part[0] - part[1]), std::abs(part[1] - part[2]), 0x1p-50 * std::abs(part[0]));
+    const double value = hv::theta_panel_integral(tx, rules.phi[0], row.n[0], p, scratch);
+    sum += value;
+    error += std::abs(value - hv::theta_panel_integral(tx, rules.phi[1], row.n[1], p, scratch));
   }
   Estimate<1> e;
   // Rounding of the thousands of terms (192 ulp more than sheen_texel's 64: at finest the true
@@ -466,9 +471,9 @@ void describe(Table& t, const Job& spec, const SheenOrder& o) {
                    "theta_h on panels split where n.l = 0 enters the phi range, graded towards them and towards the cone "
                    "at h = n, the end panels mapped by u^2, times Gauss-Legendre in phi_h on [0, phi_max(theta_h)] graded "
                    "away from V's pole; value at " + std::to_string(o.n[0]) + " x " + std::to_string(o.n[0]) +
-                   " nodes per panel, error estimate = per theta panel, the value's differences from the same panels at " +
-                   std::to_string(o.n[1]) + " and " + std::to_string(o.n[2]) +
-                   " nodes extrapolated at half their contraction rate, + rounding; n.v = 0 and r = 0 in closed form (level " +
+                   " nodes per panel, error estimate = per theta panel, the value's difference from the same panels at " +
+                   std::to_string(o.n[1]) + " x " + std::to_string(o.n[1]) +
+                   " nodes, + rounding; n.v = 0 and r = 0 in closed form (level " +
                    name(spec.level()) + ")"});
     return;
   }

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Kind sheen (glTF's fitted visibility, the default): the stored error estimate bounds the true
-// error, texel by texel, at every level of the ladder. The truth is the tanh-sinh integration
-// over (mu_l, phi_l) written from the vectors (tests/support/sheen_reference.h), which shares with
-// the baker only charlie.h's D and fit. Issue 15.
+// Kind sheen (glTF's fitted visibility, the default, and Ashikhmin's over the half vector): the
+// stored error estimate bounds the true error, texel by texel, at every level of the ladder. The
+// truth is the tanh-sinh integration over (mu_l, phi_l) written from the vectors
+// (tests/support/sheen_reference.h), which shares with the baker only charlie.h's D and fit.
+// Issue 15.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,11 +17,17 @@
 namespace brdfbake {
 namespace {
 
-TEST(SheenEstimate, BoundsTheTrueErrorAtEveryTexelAndLevel) {
+/// The max true error and the max estimate of a 6 x 6 table (glTF's axes: texel centres,
+/// perceptual r) at each level, every texel's estimate checked against its true error.
+struct LevelAccuracy {
+  double max_true = 0, max_estimate = 0;
+};
+
+std::vector<LevelAccuracy> check_every_texel_and_level(SheenVisibility vis) {
   Job s = test::node_spec("sheen", {6, 6});
   s.distribution = Distribution::charlie;
-  s.visibility = SheenVisibility::gltf_fit;
-  s.grid = Grid::texel_center;  // glTF's axes: texel centres, perceptual r
+  s.visibility = vis;
+  s.grid = Grid::texel_center;
   s.roughness = Mapping::squared;
   s.quadrature_level = Level::draft;
   const Table axes = bake(s);  // for its axes
@@ -30,21 +37,43 @@ TEST(SheenEstimate, BoundsTheTrueErrorAtEveryTexelAndLevel) {
       truth.push_back(test::reference_E(s.visibility, axes.axes[0].parameter_at(i), axes.axes[1].parameter_at(j)));
     }
   }
+  std::vector<LevelAccuracy> out;
   for (const Level level : all_levels) {
     s.quadrature_level = level;
     const Table t = bake(s);
-    double max_true = 0, max_estimate = 0;
+    LevelAccuracy a;
     for (int j = 0; j < t.height(); ++j) {
       for (int i = 0; i < t.width(); ++i) {
         const double err = std::abs(t.at(i, j, 0) - truth[j * t.width() + i]), estimate = t.error[t.index(i, j, 0, 0)];
         EXPECT_LE(err, estimate) << name(level) << " texel " << i << ", " << j;
-        max_true = std::max(max_true, err), max_estimate = std::max(max_estimate, estimate);
+        a.max_true = std::max(a.max_true, err), a.max_estimate = std::max(a.max_estimate, estimate);
       }
     }
+    out.push_back(a);
+  }
+  return out;
+}
+
+TEST(SheenEstimate, BoundsTheTrueErrorAtEveryTexelAndLevel) {
+  for (size_t l = 0; l < all_levels.size(); ++l) {
+    const LevelAccuracy a = check_every_texel_and_level(SheenVisibility::gltf_fit)[l];
     // Measured (6 x 6): the max estimate is 16-210 times the max true error (the three orders'
     // extrapolation; the difference to one lower order it replaced was 10^2-10^4 times), not yet
     // the issue's 10x; this catches an estimate that falls back to the lower order's error.
-    EXPECT_LT(max_estimate, 1e3 * std::max(max_true, 1e-16)) << name(level);
+    EXPECT_LT(a.max_estimate, 1e3 * std::max(a.max_true, 1e-16)) << name(all_levels[l]);
+  }
+}
+
+// Ashikhmin's visibility over the half vector (kinds/sheen_half_vector.h): bounded at every texel
+// and level, and the max estimate below the kind's ladder (expected_error), so that method = auto
+// stops at the level the ladder names.
+TEST(SheenEstimate, HalfVectorBoundsTheTrueErrorAtEveryTexelAndLevel) {
+  const std::vector<LevelAccuracy> levels = check_every_texel_and_level(SheenVisibility::ashikhmin);
+  for (size_t l = 0; l < all_levels.size(); ++l) {
+    const Level level = all_levels[l];
+    EXPECT_LT(levels[l].max_estimate, kind_named("sheen").expected_error[level]) << name(level);
+    // Measured (6 x 6): the max estimate, the lower order's error, is 21-610 times the max true error.
+    EXPECT_LT(levels[l].max_estimate, 1e4 * std::max(levels[l].max_true, 1e-16)) << name(level);
   }
 }
 

@@ -98,8 +98,8 @@ constexpr PerLevel<SheenOrder> sheen_orders{{{6, 4, 2}, 2},   {{8, 6, 4}, 3},   
 /// and the estimate's order, two below (half_vector_texel; the third entry, unused, repeats it),
 /// the estimate's order as high as the light-space value's, so that the estimate stays below the
 /// ladder (expected_error).
-constexpr PerLevel<SheenOrder> half_vector_orders{{{8, 6, 6}, 0},    {{10, 8, 8}, 0},   {{10, 8, 8}, 0},
-                                                  {{12, 10, 10}, 0}, {{14, 12, 12}, 0}, {{18, 16, 16}, 0}};
+constexpr PerLevel<SheenOrder> half_vector_orders{{{8, 6, 6}, 0},    {{11, 8, 8}, 0},   {{11, 8, 8}, 0},
+                                                  {{12, 10, 10}, 0}, {{15, 12, 12}, 0}, {{18, 15, 15}, 0}};
 
 /// How many halvings of a unit panel a cone of order p needs: next to a singular part ~ |x|^p, a
 /// Gauss-Legendre panel of width w errs by ~ w^p relative to the panel's value, so reaching
@@ -399,10 +399,11 @@ Estimate<1> half_vector_texel(const Row& row, const TexelRules& rules, double mu
     error += std::abs(value - hv::theta_panel_integral(tx, rules.phi[1], row.n[1], p, scratch));
   }
   Estimate<1> e;
-  // Rounding of the thousands of terms (192 ulp more than sheen_texel's 64: at finest the true
-  // error reached 2.7 times those 64), and 2^-60 (8.7e-19) absolute: at r < 0.01 and mu near 1 E
-  // falls to ~1e-11, which the coarse orders resolve only to ~1e-9 of it.
-  e.value[0] = sum, e.error[0] = error + 192 * 0x1p-53 * sum + 0x1p-60;
+  // And 2^-43 (1.1e-13) relative: in the rows of r < 0.001 near grazing view production and finest
+  // differ from each other and from tanh-sinh by up to 2e-13 of E; and 2^-60 (8.7e-19) absolute:
+  // at r < 0.01 and mu near 1 E falls to ~1e-11, which the coarse orders resolve only to ~1e-9 of
+  // it, and D's tail is cut at 2^-72 (theta_panels).
+  e.value[0] = sum, e.error[0] = error + 0x1p-43 * sum + 0x1p-60;
   return e;
 }
 

@@ -76,7 +76,6 @@ namespace {
 
 using sheen_half_vector::PhiRule;
 using sheen_half_vector::level_for_distance;
-using sheen_half_vector::max_phi_levels;
 using sheen_half_vector::phi_block;
 using sheen_half_vector::phi_rules;
 

@@ -194,7 +194,7 @@ struct ThetaBreak {
   double theta, scale;
 };
 
-/// The theta panels of E_c, from the breakpoints (ascending, 0 first, theta_top last): each segment
+/// The theta panels of E, from the breakpoints (ascending, 0 first, theta_top last): each segment
 /// graded from both ends by ratio 2, from its ends' scales, up to panel_width, the panels at the
 /// ends mapped towards them; those below where D or the whole integrand is negligible (see the
 /// header) are left out. `norm` is D's normalisation.
@@ -232,7 +232,7 @@ inline std::vector<ThetaPanel> theta_panels(const std::vector<ThetaBreak>& break
   return out;
 }
 
-/// E_c on the theta panel p with n nodes per panel (theta and phi).
+/// E on the theta panel p with n nodes per panel (theta and phi).
 inline double theta_panel_integral(const Texel& tx, const std::vector<PhiRule>& full, int n, const ThetaPanel& p, Scratch& scratch) {
   const Rule1D& g = gauss_legendre(n);
   const double h = p.b - p.a;

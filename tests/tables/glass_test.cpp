@@ -86,7 +86,9 @@ TEST(GlassMasking, LogGammaRatioMatchesLgamma) {
     }
   }
   EXPECT_EQ(glass_masking::beta_masking_given_v(std::lgamma(1e30), 1e30, 0.5), 0);  // past the ratio's range: B < 2^-88
-  EXPECT_NEAR(glass_masking::beta_masking_given_v(0, 1, 1), 1.0 / 6, 1e-16);  // B(2, 2) = 1! 1! / 3!, ln Gamma(2) = 0
+  // B(2, 2) = 1! 1! / 3!, ln Gamma(2) = 0: within 4 ulps (measured 1.1e-16), the rounding of the
+  // exp and of the shifts' ratio den / num it is multiplied by
+  EXPECT_NEAR(glass_masking::beta_masking_given_v(0, 1, 1), 1.0 / 6, 4 * 0x1p-55);
   EXPECT_NEAR(glass_masking::beta_masking_given_v(std::lgamma(3.5), 2.5, 0.7), dielectric::beta_masking(2.5, 0.7), 1e-15);
 }
 

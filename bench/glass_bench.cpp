@@ -70,10 +70,12 @@ void BM_GlassLadder(benchmark::State& state) {
     cpu_ms += 1e3 * double(std::clock() - start) / CLOCKS_PER_SEC;
   }
   double true_error = 0, estimate = 0, cover = INFINITY;
+  double part_true[2] = {0, 0}, part_estimate[2] = {0, 0};  // E_R, E_T
   int unbounded = 0;
   for (size_t i = 0; i < t.values.size(); ++i) {
     const double e = std::abs(t.values[i] - ref.value[i]);
     true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[i]);
+    if (i % 3 < 2) part_true[i % 3] = std::max(part_true[i % 3], e), part_estimate[i % 3] = std::max(part_estimate[i % 3], t.error[i]);
     if (e > 1e-15) cover = std::min(cover, t.error[i] / e);
     unbounded += e > t.error[i] + ref.error[i];  // the reference's own estimate counts
   }
@@ -84,6 +86,8 @@ void BM_GlassLadder(benchmark::State& state) {
   state.counters["est_over_true"] = estimate / true_error;
   state.counters["min_texel_cover"] = cover;
   state.counters["unbounded"] = unbounded;
+  state.counters["R_true"] = part_true[0], state.counters["R_estimate"] = part_estimate[0];
+  state.counters["T_true"] = part_true[1], state.counters["T_estimate"] = part_estimate[1];
 }
 BENCHMARK(BM_GlassLadder)->DenseRange(0, level_count - 1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -9,10 +9,11 @@ namespace brdfbake::glass_masking {
 
 /// The Stirling series of ln Gamma(z) - ((z - 1/2) ln z - z + ln(2 pi) / 2), sum over k = 1 ... 7
 /// of B_2k / (2k (2k - 1) z^(2k - 1)) (Abramowitz & Stegun 6.1.40), given r = 1 / z: for z >= 9
-/// the first term left out, 3617 / (122400 z^15), is below 1.5e-16.
+/// the first term left out, 3617 / (122400 z^15), is below 1.5e-16. Every coefficient a constant
+/// (r2 / 156 was a division at run time, two a node of glass).
 inline double stirling_series(double r) {
   const double r2 = r * r;
-  return r * (1.0 / 12 + r2 * (-1.0 / 360 + r2 * (1.0 / 1260 + r2 * (-1.0 / 1680 + r2 * (1.0 / 1188 + r2 * (-691.0 / 360360 + r2 / 156))))));
+  return r * (1.0 / 12 + r2 * (-1.0 / 360 + r2 * (1.0 / 1260 + r2 * (-1.0 / 1680 + r2 * (1.0 / 1188 + r2 * (-691.0 / 360360 + r2 * (1.0 / 156)))))));
 }
 
 /// Gamma(x) / Gamma(x + d) for x >= 1, d >= 0 and x + d < 2^90 as e^exponent * factor, without

@@ -228,7 +228,11 @@ void add_roots(const F& f, double a, double b, std::vector<Break>& out) {
 /// of n.h over psi. n.h > 0 at c = s; the reflection horizon a = mu / (2c) at c^2 = (1 +- s) / 2
 /// (the roots of 4 c^4 - 4 c^2 + mu^2); the refraction horizon of eta < 1 numerically.
 std::vector<Break> edges(const Texel& t, bool transmission) {
-  std::vector<Break> b{{t.mu, false}, {1, true}};  // n.h ~ sqrt(1 - c) at c = 1 when mu = 0
+  // c = 1 (h = v) is a square-root point only at mu = 0, where n.h = 0 appears there (c = s = 1):
+  // for mu > 0 the psi range near c = 1 is the whole [0, pi] (n.h ~ mu everywhere), over which the
+  // psi integral is even in w = sqrt(1 - c^2) and so analytic in c. Clustered there anyway, the
+  // last panel's coefficients decayed slowly: refraction's estimate at coarse was 14x larger.
+  std::vector<Break> b{{t.mu, false}, {1, t.mu == 0}};
   if (t.c_crit > 0) b.push_back({t.c_crit, true});
   // n.h = z_floor at the extremes cos(theta_c -+ theta_v) of n.h over psi (c = s for GGX)
   const double floor_angle = std::acos(t.z_floor);

@@ -28,10 +28,18 @@ inline double stirling_series(double r) {
 struct GammaRatio {
   double exponent, factor;
 };
+
+/// The rising factorial x (x + 1) ... (x + 7) for x >= 1, in 8 operations instead of 14: with w =
+/// x (x + 7), the pairs (x + j)(x + 7 - j) are w, w + 6, w + 10 and w + 12 (sums of positive
+/// terms: a few ulps, as the product of the eight factors).
+inline double rising_factorial_8(double x) {
+  const double w = x * (x + 7);
+  return (w * (w + 6)) * ((w + 10) * (w + 12));
+}
+
 inline GammaRatio gamma_ratio(double x, double d) {
   constexpr int shift = 8;
-  double num = 1, den = 1;
-  for (int j = 0; j < shift; ++j) num *= x + j, den *= x + d + j;
+  const double num = rising_factorial_8(x), den = rising_factorial_8(x + d);
   const double z1 = x + shift, z2 = z1 + d;
   const double z12 = z1 * z2, inverse = 1 / (z12 * num);
   const double r1 = z2 * num * inverse, r2 = z1 * num * inverse;  // 1 / z1, 1 / z2

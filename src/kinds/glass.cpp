@@ -309,8 +309,9 @@ struct PanelSum {
   double value = 0, error = 0;
 };
 
-/// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node).
-PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count) {
+/// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node), summed panel by
+/// panel; with_error, the sum of the panels' null-rule estimates too.
+PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count, bool with_error = true) {
   const int n = rules.n;
   PanelSum out;
   for (int p = 0; p < count; p += n) {
@@ -318,9 +319,11 @@ PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const do
     double sum = 0;
     for (int j = 0; j < n; ++j) {
       const double wf = w[p + j] * f[p + j];
-      sum += wf, c.add(rules, j, wf);
+      sum += wf;
+      if (with_error) c.add(rules, j, wf);
     }
-    out.value += sum, out.error += glass_null::panel_error(c, n, null_safety);
+    out.value += sum;
+    if (with_error) out.error += glass_null::panel_error(c, n, null_safety);
   }
   return out;
 }
@@ -369,8 +372,8 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
     }
     integrand.resize(psi.size());
     for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
-    // Summed panel by panel as refraction's is; its estimate is by_difference's, not the sum's.
-    n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size()).value);  // psi < 0 alike
+    // Summed panel by panel as refraction's is; its estimate is by_difference's, not the null rules'.
+    n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size(), false).value);  // psi < 0 alike
   }
 }
 

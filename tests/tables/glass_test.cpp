@@ -85,6 +85,20 @@ TEST(GlassMasking, LogGammaRatioMatchesLgamma) {
       EXPECT_NEAR(glass_masking::log_gamma_ratio(x, d), reference, 4e-15 * scale) << "x " << x << " d " << d;
     }
   }
+  // The form the Beta masking uses, e^exponent times the shifts' ratio den / num, against the
+  // same lgamma, relatively, where the ratio is a normal double, on the scale of the lgammas
+  // (whose rounding e^ carries): measured at most 5.8e-16 of it (x = 1, d = 1.3).
+  for (const double x : {1.0, 1.25, 2.0, 3.7, 8.5, 40.0, 1e3, 1e6, 1e9}) {
+    for (const double d : {0.0, 1e-9, 0.5, 1.0, 1.3, 7.0, 150.0}) {
+      const double log_ratio = std::lgamma(x) - std::lgamma(x + d);
+      if (log_ratio < -700) continue;
+      const glass_masking::GammaRatio g = glass_masking::gamma_ratio(x, d);
+      const double scale = std::abs(std::lgamma(x)) + std::abs(std::lgamma(x + d)) + 1;
+      EXPECT_NEAR(std::exp(g.exponent) * g.factor / std::exp(log_ratio), 1, 4e-15 * scale) << "x " << x << " d " << d;
+    }
+  }
+  EXPECT_EQ(glass_masking::rising_factorial_8(1), 40320);  // 8!
+  EXPECT_EQ(glass_masking::rising_factorial_8(2.5), 2.5 * 3.5 * 4.5 * 5.5 * 6.5 * 7.5 * 8.5 * 9.5);
   EXPECT_EQ(glass_masking::beta_masking_given_v(std::lgamma(1e30), 1e30, 0.5), 0);  // past the ratio's range: B < 2^-88
   // B(2, 2) = 1! 1! / 3!, ln Gamma(2) = 0: within 4 ulps (measured 1.1e-16), the rounding of the
   // exp and of the shifts' ratio den / num it is multiplied by

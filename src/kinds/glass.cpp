@@ -22,9 +22,15 @@
 // a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
 // tests/tables/glass_estimate_test.cpp) the estimate bounds every value of every level but
 // finest beyond the 20-node rule's own estimate; the max estimate is 8.4x the max true error at
-// production, 98x at fine, 160x at medium and 1100 - 11000x at coarse and draft, whose
-// reflection estimate comes from 3 - 4 nodes per panel and whose refraction coefficients decay
-// slowly at the NDF lobe and at the clustered edges before the rule's degree is reached.
+// production, 98x at fine, 160x at medium and 1100 - 13000x at coarse and draft, whose
+// reflection estimate comes from 3 - 4 nodes per panel. Refraction's null rules overstate its
+// error by up to 1e5 - 1e7 on single panels (fine: 1.6e-7 stated where the error is 4e-14): their
+// last four coefficients, on panels at the NDF lobe, at the clustered edges and on the widest
+// outer panels, are pre-asymptotic (a_{n-4} small by chance, or a polynomial part of degree n - 2),
+// and sharper decay models (the rate from the last coefficients alone, or squared) left values
+// unbounded on that table (3 at fine, 432 at coarse). Refraction's true error is 100x below
+// reflection's at every level, but a lower refraction order is held back by that estimate (at
+// production, 9 nodes in psi: 12x; 9 in c: 8.5e-8 stated on the default 16^3).
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -777,10 +783,12 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
 /// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
+/// Re-measured after c = 1 stopped being clustered for mu > 0 (glass: 2.09e-3, 1.06e-4, 2.03e-6,
+/// 6.55e-7, 2.36e-8, 4.11e-10; glass_eavg: 7.3e-4, 2.05e-5, 6.06e-7, 4.71e-8, 6.2e-10).
 /// glass' finest measured 4.1e-10; 8.1e-10 (the earlier rule's) is kept as the tolerance floor.
 /// glass_eavg's finest is the earlier rule's, not re-measured.
 constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 2.1e-6, 6.6e-7, 2.4e-8, 8.1e-10};
-constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 6.9e-8, 6.4e-10, 1e-11};
+constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 4.8e-8, 6.2e-10, 1e-11};
 
 }  // namespace
 

@@ -161,6 +161,27 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double
   }
 }
 
+/// Whether ggx_reflection_integrands computes this texel's reflection integrand: GGX with the
+/// height-correlated G2 of the default model.
+bool has_vector_reflection(const Texel& t) {
+  return t.model.distribution == Distribution::ggx && t.model.masking == Masking::height_correlated && !t.model.masking_only_full_sphere;
+}
+
+/// D G2_R / mu at n psi nodes (n.h = hz, D = d) of the outer node c: reflection_masking_over_mu's
+/// height-correlated GGX case as one loop without branches, the same operations and so the same
+/// bits (a scalar division chain per node was ~4% of a bake).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_reflection_integrands(const Texel& t, double c, int n, const double* hz, const double* d,
+                                                                double* out) {
+  const double mu = t.mu, mu_lambda_v = t.mu_lambda_v, alpha = t.alpha;
+  for (int j = 0; j < n; ++j) {
+    const double lz = dielectric::reflected_z(mu, c, hz[j]);
+    const bool above = lz > 0;  // else the mirror direction is below the horizon: 0
+    const double x = above ? lz : 1;
+    const double g2_over_mu = 1 / (mu + mu_lambda_v + ggx::mu_Lambda(x, alpha) * (mu / x));
+    out[j] = above ? d[j] * g2_over_mu : 0;
+  }
+}
+
 /// Appends `rule` mapped to [a, b], its nodes clustered quadratically at the flagged ends
 /// (x - a ~ u^2): a square-root behaviour there becomes analytic in u.
 void add_panel(const Rule1D& rule, double a, double b, bool cluster_a, bool cluster_b, Rule1D& out) {
@@ -377,7 +398,11 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
       continue;
     }
     integrand.resize(psi.size());
-    for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
+    if (has_vector_reflection(t)) {
+      ggx_reflection_integrands(t, c, psi.size(), hz.data(), d.data(), integrand.data());
+    } else {
+      for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
+    }
     // Summed panel by panel as refraction's is; its estimate is by_difference's, not the null rules'.
     n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size(), false).value);  // psi < 0 alike
   }

@@ -336,22 +336,33 @@ struct PanelSum {
   double value = 0, error = 0;
 };
 
+/// glass_null::panel_error of `count` panels of n nodes, as one loop that GCC vectorises.
+BRDFBAKE_VECTOR_CLONES void panel_errors(const glass_null::Coefficients* c, int count, int n, double* out) {
+  for (int p = 0; p < count; ++p) out[p] = glass_null::panel_error(c[p], n, null_safety);
+}
+
 /// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node), summed panel by
 /// panel; with_error, the sum of the panels' null-rule estimates too.
 PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count, bool with_error = true) {
-  const int n = rules.n;
+  const int n = rules.n, panels = count / n;
+  thread_local std::vector<glass_null::Coefficients> coefficients;
+  thread_local std::vector<double> errors;
+  if (with_error) coefficients.resize(panels), errors.resize(panels);
   PanelSum out;
-  for (int p = 0; p < count; p += n) {
+  for (int p = 0; p < panels; ++p) {
     glass_null::Coefficients c;
     double sum = 0;
     for (int j = 0; j < n; ++j) {
-      const double wf = w[p + j] * f[p + j];
+      const double wf = w[p * n + j] * f[p * n + j];
       sum += wf;
       if (with_error) c.add(rules, j, wf);
     }
     out.value += sum;
-    if (with_error) out.error += glass_null::panel_error(c, n, null_safety);
+    if (with_error) coefficients[p] = c;
   }
+  if (!with_error) return out;
+  panel_errors(coefficients.data(), panels, n, errors.data());
+  for (int p = 0; p < panels; ++p) out.error += errors[p];
   return out;
 }
 

@@ -69,16 +69,22 @@ struct Coefficients {
 /// max(|a_{n-1}|, |a_{n-2}|) and E2 = max(|a_{n-3}|, |a_{n-4}|) (pairs, since a symmetric
 /// integrand has every other coefficient ~ 0), the decay per degree q = sqrt(E1 / E2) carried
 /// from degree n - 1 to 2n: E1 q^(n+1), times `safety`. A panel whose coefficients do not decay
-/// (q >= 1: not resolved) states E1, the size of its unresolved part.
+/// (q >= 1: not resolved) states E1, the size of its unresolved part. Without branches, so that
+/// a loop over panels vectorises (its division and square root were a stall per panel).
 inline double panel_error(const Coefficients& c, int n, double safety) {
   const double e1 = std::max(std::abs(c.a[0]), std::abs(c.a[1])), e2 = std::max(std::abs(c.a[2]), std::abs(c.a[3]));
-  if (!(e1 > 0)) return 0;
-  if (!(e1 < e2)) return safety * e1;
-  // q^(n+1) by products (a pow per panel was 13% of a bake)
-  const double q2 = e1 / e2;
-  double power = (n + 1) % 2 ? std::sqrt(q2) : 1;
-  for (int k = 0; k < (n + 1) / 2; ++k) power *= q2;
-  return safety * e1 * power;
+  const bool decaying = e1 < e2;
+  const double q2 = e1 / (decaying ? e2 : 1);
+  // q^(n+1) = sqrt(q2)^((n+1) % 2) q2^((n+1) / 2), the power by squaring over the bits of
+  // (n + 1) / 2 < 16 (a pow per panel was 13% of a bake)
+  const int half = (n + 1) / 2;
+  double power = (n + 1) % 2 ? std::sqrt(q2) : 1, square = q2;
+  for (int bit = 0; bit < 4; ++bit) {
+    power *= (half >> bit) & 1 ? square : 1;
+    square *= square;
+  }
+  const double stated = safety * e1;
+  return e1 > 0 ? (decaying ? stated * power : stated) : 0;
 }
 
 }  // namespace brdfbake::glass_null

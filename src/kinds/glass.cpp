@@ -10,7 +10,8 @@
 // For eta >= 1 none of these edges depends on eta (no total internal reflection, no refraction
 // upwards), so a table's column over the IOR axis makes its nodes, D and the reflection's psi
 // integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
-// default model (GGX, the Beta masking) is one branch-free loop on fixed_math, vectorised.
+// default model (GGX, the Beta masking, its Gamma ratio in two logs and an exp: glass_masking.h)
+// and its reflection integrand (GGX, height-correlated) are branch-free loops, vectorised.
 // Error estimates. Refraction, integrated anew for every eta (~75% of a bake), is computed at
 // one order only: its estimate is the sum over panels (in psi per outer node, then in c) of the
 // decay of each panel's last four Legendre coefficients, from null rules on the value's own nodes

@@ -25,13 +25,13 @@
 // finest beyond the 20-node rule's own estimate; the max estimate is 8.4x the max true error at
 // production, 98x at fine, 160x at medium and 1100 - 13000x at coarse and draft, whose
 // reflection estimate comes from 3 - 4 nodes per panel. Refraction's null rules overstate its
-// error by up to 1e5 - 1e7 on single panels (fine: 1.6e-7 stated where the error is 4e-14): their
-// last four coefficients, on panels at the NDF lobe, at the clustered edges and on the widest
-// outer panels, are pre-asymptotic (a_{n-4} small by chance, or a polynomial part of degree n - 2),
-// and sharper decay models (the rate from the last coefficients alone, or squared) left values
-// unbounded on that table (3 at fine, 432 at coarse). Refraction's true error is 100x below
-// reflection's at every level, but a lower refraction order is held back by that estimate (at
-// production, 9 nodes in psi: 12x; 9 in c: 8.5e-8 stated on the default 16^3).
+// error by 1e5 - 1e7 on some texels (fine: 1.6e-7 stated where the error is 4e-14): the last four
+// coefficients of panels at the NDF lobe, at the clustered edges and of the widest outer panels
+// are pre-asymptotic (a_{n-4} small by chance, or a polynomial part of degree n - 2), and a
+// sharper carry (the power squared, or to the 3/2) left values unbounded on that table (squared:
+// 3 at fine, 432 at coarse; 3/2: 93 at coarse). Refraction's true error is 100x below
+// reflection's at every level, but that estimate holds a lower refraction order back (at
+// production, 9 nodes per panel in psi: 12x the true error; 9 in c: 8.5e-8 stated on the 16^3).
 #include "kinds/glass.h"
 
 #include <algorithm>

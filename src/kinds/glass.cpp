@@ -10,7 +10,8 @@
 // For eta >= 1 none of these edges depends on eta (no total internal reflection, no refraction
 // upwards), so a table's column over the IOR axis makes its nodes, D and the reflection's psi
 // integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
-// default model (GGX, the Beta masking) is one branch-free loop on fixed_math, vectorised.
+// default model (GGX, the Beta masking, its Gamma ratio in two logs and an exp: glass_masking.h)
+// and its reflection integrand (GGX, height-correlated) are branch-free loops, vectorised.
 // Error estimates. Refraction, integrated anew for every eta (~75% of a bake), is computed at
 // one order only: its estimate is the sum over panels (in psi per outer node, then in c) of the
 // decay of each panel's last four Legendre coefficients, from null rules on the value's own nodes
@@ -22,9 +23,15 @@
 // a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
 // tests/tables/glass_estimate_test.cpp) the estimate bounds every value of every level but
 // finest beyond the 20-node rule's own estimate; the max estimate is 8.4x the max true error at
-// production, 98x at fine, 160x at medium and 1100 - 11000x at coarse and draft, whose
-// reflection estimate comes from 3 - 4 nodes per panel and whose refraction coefficients decay
-// slowly at the NDF lobe and at the clustered edges before the rule's degree is reached.
+// production, 98x at fine, 160x at medium and 1100 - 13000x at coarse and draft, whose
+// reflection estimate comes from 3 - 4 nodes per panel. Refraction's null rules overstate its
+// error by 1e5 - 1e7 on some texels (fine: 1.6e-7 stated where the error is 4e-14): the last four
+// coefficients of panels at the NDF lobe, at the clustered edges and of the widest outer panels
+// are pre-asymptotic (a_{n-4} small by chance, or a polynomial part of degree n - 2), and a
+// sharper carry (the power squared, or to the 3/2) left values unbounded on that table (squared:
+// 3 at fine, 432 at coarse; 3/2: 93 at coarse). Refraction's true error is 100x below
+// reflection's at every level, but that estimate holds a lower refraction order back (at
+// production, 9 nodes per panel in psi: 12x the true error; 9 in c: 8.5e-8 stated on the 16^3).
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -155,6 +162,27 @@ BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_beta_integrands(const Texel& t, double
   }
 }
 
+/// Whether ggx_reflection_integrands computes this texel's reflection integrand: GGX with the
+/// height-correlated G2 of the default model.
+bool has_vector_reflection(const Texel& t) {
+  return t.model.distribution == Distribution::ggx && t.model.masking == Masking::height_correlated && !t.model.masking_only_full_sphere;
+}
+
+/// D G2_R / mu at n psi nodes (n.h = hz, D = d) of the outer node c: reflection_masking_over_mu's
+/// height-correlated GGX case as one loop without branches, the same operations and so the same
+/// bits (a scalar division chain per node was ~4% of a bake).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void ggx_reflection_integrands(const Texel& t, double c, int n, const double* hz, const double* d,
+                                                                double* out) {
+  const double mu = t.mu, mu_lambda_v = t.mu_lambda_v, alpha = t.alpha;
+  for (int j = 0; j < n; ++j) {
+    const double lz = dielectric::reflected_z(mu, c, hz[j]);
+    const bool above = lz > 0;  // else the mirror direction is below the horizon: 0
+    const double x = above ? lz : 1;
+    const double g2_over_mu = 1 / (mu + mu_lambda_v + ggx::mu_Lambda(x, alpha) * (mu / x));
+    out[j] = above ? d[j] * g2_over_mu : 0;
+  }
+}
+
 /// Appends `rule` mapped to [a, b], its nodes clustered quadratically at the flagged ends
 /// (x - a ~ u^2): a square-root behaviour there becomes analytic in u.
 void add_panel(const Rule1D& rule, double a, double b, bool cluster_a, bool cluster_b, Rule1D& out) {
@@ -228,7 +256,11 @@ void add_roots(const F& f, double a, double b, std::vector<Break>& out) {
 /// of n.h over psi. n.h > 0 at c = s; the reflection horizon a = mu / (2c) at c^2 = (1 +- s) / 2
 /// (the roots of 4 c^4 - 4 c^2 + mu^2); the refraction horizon of eta < 1 numerically.
 std::vector<Break> edges(const Texel& t, bool transmission) {
-  std::vector<Break> b{{t.mu, false}, {1, true}};  // n.h ~ sqrt(1 - c) at c = 1 when mu = 0
+  // c = 1 (h = v) is a square-root point only at mu = 0, where n.h = 0 appears there (c = s = 1):
+  // for mu > 0 the psi range near c = 1 is the whole [0, pi] (n.h ~ mu everywhere), over which the
+  // psi integral is even in w = sqrt(1 - c^2) and so analytic in c. Clustered there anyway, the
+  // last panel's coefficients decayed slowly: refraction's estimate at coarse was 14x larger.
+  std::vector<Break> b{{t.mu, false}, {1, t.mu == 0}};
   if (t.c_crit > 0) b.push_back({t.c_crit, true});
   // n.h = z_floor at the extremes cos(theta_c -+ theta_v) of n.h over psi (c = s for GGX)
   const double floor_angle = std::acos(t.z_floor);
@@ -305,19 +337,33 @@ struct PanelSum {
   double value = 0, error = 0;
 };
 
-/// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node).
-PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count) {
-  const int n = rules.n;
+/// glass_null::panel_error of `count` panels of n nodes, as one loop that GCC vectorises.
+BRDFBAKE_VECTOR_CLONES void panel_errors(const glass_null::Coefficients* c, int count, int n, double* out) {
+  for (int p = 0; p < count; ++p) out[p] = glass_null::panel_error(c[p], n, null_safety);
+}
+
+/// sum_j w[j] f[j] over `count` nodes in panels of n (from a panel's first node), summed panel by
+/// panel; with_error, the sum of the panels' null-rule estimates too.
+PanelSum panel_sum(const glass_null::NullRules& rules, const double* w, const double* f, int count, bool with_error = true) {
+  const int n = rules.n, panels = count / n;
+  thread_local std::vector<glass_null::Coefficients> coefficients;
+  thread_local std::vector<double> errors;
+  if (with_error) coefficients.resize(panels), errors.resize(panels);
   PanelSum out;
-  for (int p = 0; p < count; p += n) {
+  for (int p = 0; p < panels; ++p) {
     glass_null::Coefficients c;
     double sum = 0;
     for (int j = 0; j < n; ++j) {
-      const double wf = w[p + j] * f[p + j];
-      sum += wf, c.add(rules, j, wf);
+      const double wf = w[p * n + j] * f[p * n + j];
+      sum += wf;
+      if (with_error) c.add(rules, j, wf);
     }
-    out.value += sum, out.error += glass_null::panel_error(c, n, null_safety);
+    out.value += sum;
+    if (with_error) coefficients[p] = c;
   }
+  if (!with_error) return out;
+  panel_errors(coefficients.data(), panels, n, errors.data());
+  for (int p = 0; p < panels; ++p) out.error += errors[p];
   return out;
 }
 
@@ -364,9 +410,13 @@ void make_half_vector_nodes(const Texel& t, bool transmission, const Rule1D& gl,
       continue;
     }
     integrand.resize(psi.size());
-    for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
-    // Summed panel by panel as refraction's is; its estimate is by_difference's, not the sum's.
-    n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size()).value);  // psi < 0 alike
+    if (has_vector_reflection(t)) {
+      ggx_reflection_integrands(t, c, psi.size(), hz.data(), d.data(), integrand.data());
+    } else {
+      for (int j = 0; j < psi.size(); ++j) integrand[j] = d[j] * reflection_masking_over_mu(t, dielectric::reflected_z(t.mu, c, hz[j]));
+    }
+    // Summed panel by panel as refraction's is; its estimate is by_difference's, not the null rules'.
+    n.reflection.push_back(2 * panel_sum(rules, psi.w.data(), integrand.data(), psi.size(), false).value);  // psi < 0 alike
   }
 }
 
@@ -770,10 +820,12 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
 /// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
+/// Re-measured after c = 1 stopped being clustered for mu > 0 (glass: 2.09e-3, 1.06e-4, 2.03e-6,
+/// 6.55e-7, 2.36e-8, 4.11e-10; glass_eavg: 7.3e-4, 2.05e-5, 6.06e-7, 4.71e-8, 6.2e-10).
 /// glass' finest measured 4.1e-10; 8.1e-10 (the earlier rule's) is kept as the tolerance floor.
 /// glass_eavg's finest is the earlier rule's, not re-measured.
 constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 2.1e-6, 6.6e-7, 2.4e-8, 8.1e-10};
-constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 6.9e-8, 6.4e-10, 1e-11};
+constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 4.8e-8, 6.2e-10, 1e-11};
 
 }  // namespace
 

@@ -111,6 +111,10 @@ target_link_libraries(brdfbake_core
 set(BRDFBAKE_TOML_INCLUDE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(brdfbake_core PRIVATE ${BRDFBAKE_TOML_INCLUDE})
 target_compile_definitions(brdfbake_core PRIVATE TOML_HEADER_ONLY=0)
+# toml++ 3.3's formatter sizes an inline number by casting log10(|v|) to size_t, -inf for 0
+# (toml_formatter.inl:94): undefined behaviour UBSan reports, here where brdfbake compiles it.
+# Not our code to change; on x86-64 the cast gives the same number whoever compiles it.
+set_source_files_properties(src/recipe/toml_library.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=float-cast-overflow)
 # Imath's half converts to float arithmetically, not through its table in libImath: one shared
 # C++ library fewer to load.
 target_compile_definitions(brdfbake_core PRIVATE IMATH_HALF_NO_LOOKUP_TABLE)

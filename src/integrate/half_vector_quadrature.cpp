@@ -127,8 +127,10 @@ void grazing_rule(const Rule1D& value, const Rule1D& check, std::vector<PhiPoint
   }
 }
 
-/// The geometry of the nodes [begin, end) at one phi node, computed in double and stored in Real
-/// (restrict: the loop vectorises).
+/// The geometry of the nodes [begin, end) at one phi node, computed in double and stored in Real.
+/// The arrays are distinct (restrict, ivdep): without ivdep GCC 12 vectorises the loop for some
+/// targets and Reals and not others (not the AVX-512 double one), its dependence analysis
+/// failing on the inlined pointers.
 template <class Real>
 inline void fill_nodes(double mu, const auto& p, const auto& t, int begin, int end, auto& nodes) {
   const double* __restrict tw = t.w.data();
@@ -145,6 +147,7 @@ inline void fill_nodes(double mu, const auto& p, const auto& t, int begin, int e
   Real* __restrict vh = nodes.vh.data();
   const double weight = p.weight, sin_cos = p.sin_cos, m_u = p.m_u, inv_u_max = p.inv_u_max,
                u_top = p.u_top, omb_top = p.omb_top;
+#pragma GCC ivdep
   for (int i = begin; i < end; ++i) {
     const double u = u_top * te[i];
     w[i] = static_cast<Real>(weight * tw[i]);
@@ -263,13 +266,16 @@ HalfVectorQuadrature::RowScale HalfVectorQuadrature::row_scale(double mu, double
   return r;
 }
 
-BRDFBAKE_VECTOR_CLONES void
+// Flattened: fill_stretches and fill_nodes are inlined into each clone, so that the node loop is
+// vectorised for the clone's target (out of line it was one scalar copy: 10% of the DFG kernel,
+// now 4%; the same IEEE operations, so the same bits).
+BRDFBAKE_FLATTENED_VECTOR_CLONES void
 HalfVectorQuadrature::build_nodes(double mu, const PhiNode& p, const NodeTable& t, int levels,
                                   int panels, int tops, NodeArrays<double>& nodes) const {
   fill_stretches<double>(mu, p, t, levels, panels, tops, max_levels, max_lanes, nodes);
 }
 
-BRDFBAKE_VECTOR_CLONES void
+BRDFBAKE_FLATTENED_VECTOR_CLONES void
 HalfVectorQuadrature::build_nodes(double mu, const PhiNode& p, const NodeTable& t, int levels,
                                   int panels, int tops, NodeArrays<float>& nodes) const {
   fill_stretches<float>(mu, p, t, levels, panels, tops, max_levels, max_lanes, nodes);

@@ -27,12 +27,22 @@ void add_weights(const Rule1D& rule, int i, double w, Table& t) {
 
 /// The null rules' measure of the Legendre coefficients a_{n-1}, a_{n-2} becomes an error estimate
 /// of the n-point Gauss-Legendre rule, whose error is set by a_{2n}, as if the coefficients fell
-/// geometrically like rho^-k (Bernstein ellipse of parameter rho): error ~ rho^-(n + 1) |null|.
-/// rho = 5 bounds every texel of the DFG and E tables at n = 7, 8, 10 (measured rates 5.4 to 7;
-/// a panel W = 0.9 wide, the profile's poles pi/2 away, gives rho = 7.1). At fewer nodes the
-/// coefficients are not yet falling at that rate (the rule in 1 / u of the grazing column, at
-/// mu = 0, misses by up to 5x with rho = 5): rho = 3 there.
-double null_rho(int n) { return n >= 7 ? 5.0 : 3.0; }
+/// geometrically like rho^-k (Bernstein ellipse of parameter rho): error ~ rho^-(n + 1) |a_{n-1}|
+/// or rho^-(n + 2) |a_{n-2}| (texel_estimate). On panels W = 0.9 wide rho = 5 bounds every texel
+/// of the DFG and E tables at n = 7, 8, 10 (measured rates 5.4 to 7; the profile's poles pi/2
+/// from the panel's centre give the ellipse a + sqrt(a^2 + 1) = 7.1, a = pi / W). At fewer nodes
+/// the coefficients are not yet falling at that rate (the rule in 1 / u of the grazing column, at
+/// mu = 0, misses by up to 5x with rho = 5): rho = 3 there. Wider panels lower the rate less than
+/// the ellipse (the poles are that close to a few panels only): rho scales with its 0.7th power,
+/// 4.13 at W = 1.2, where 8 nodes converge at 4.5 and up on the DFG and E tables (the panels'
+/// error alone, theta resolved to 1e-15: every texel bounded with rho up to 4.5).
+double null_rate(int n, double W) {
+  const auto ellipse = [](double width) {
+    const double a = pi / width;
+    return a + std::sqrt(a * a + 1);
+  };
+  return (n >= 7 ? 5.0 : 3.0) * std::pow(ellipse(W) / ellipse(0.9), 0.7);
+}
 
 /// Appends a Gauss-Legendre panel [d0, d1] in delta (weights in ds = d delta).
 template <class Table>
@@ -70,6 +80,10 @@ struct PhiPoint {
 /// experiment: larger values under-resolve mu -> 1).
 constexpr double max_distance = 1.5;
 
+/// Below 10 steps (a check rule of 4) the check rule is not yet converging at its asymptotic rate
+/// where d is not capped: at mu 0.66 to 0.78, 8 steps err by up to 50x their estimate.
+constexpr int min_nested_steps = 10;
+
 /// The trapezoid rule in theta for mu > 0 (header, item 5): T cos(phi) = sinh(A cos(theta)),
 /// A = asinh(T), so mu u_max = mu e^{A cos(theta)} and sin(theta_v) cos(phi) =
 /// mu sinh(A cos(theta)) exactly, and dphi / dtheta = A sin(theta) cosh(A cos(theta)) /
@@ -81,9 +95,13 @@ constexpr double max_distance = 1.5;
 /// is free). Returns the modelled ratio of the errors of the rules of M and M / 2 steps,
 /// exp(-M d) (Trefethen & Weideman 2014, sec. 3: the error of M steps falls like exp(-2 M d)),
 /// with d the distance of the singularity; where the distance is capped, the integrand's own
-/// features set the rate, `capped_rate` times the cap (the integrand's, as measured: see
-/// half_vector_detail::capped_rate).
-double theta_rule(double mu, double sin_v, int n_phi, double strip, double capped_rate,
+/// features set the rate, `rate.capped` times the cap, and towards grazing view it may converge
+/// faster than d says (ThetaRate, as the integrand states it: half_vector_detail::theta_rate).
+/// Twice that ratio: where the error of M / 2 steps is near a zero of its oscillation in alpha
+/// the difference underrates it (measured: by up to 1.03x at mu = 0.57, alpha = 1).
+/// Steps: n_phi per unit of 1 / d, fewer towards grazing view (QuadratureOrder::
+/// n_phi_grazing_slope), and at least `min_nested_steps` where d is not capped.
+double theta_rule(double mu, double sin_v, const QuadratureOrder& order, double strip, ThetaRate rate,
                   std::vector<PhiPoint>& points) {
   const double T = sin_v / mu, A = std::asinh(T);
   const double ratio = T > 0 ? A / T : 1.0;
@@ -91,7 +109,9 @@ double theta_rule(double mu, double sin_v, int n_phi, double strip, double cappe
   const double cap = max_distance * strip / (pi / 2);
   const double distance = A > 0 ? std::asinh(strip / A) : cap;
   const double d = std::min(distance, cap);
-  const int M = 2 * static_cast<int>(std::ceil(n_phi / (2 * d)));
+  const double steps = order.n_phi - order.n_phi_grazing_slope * std::max(0.0, A - 1.3);
+  int M = 2 * static_cast<int>(std::ceil(steps / (2 * d)));
+  if (distance < cap) M = std::max(M, min_nested_steps);
   points.clear();
   for (int k = 0; k <= M; ++k) {
     const double theta = k * pi / M, c = std::cos(theta);
@@ -106,7 +126,8 @@ double theta_rule(double mu, double sin_v, int n_phi, double strip, double cappe
     const double e = std::exp(A * c);
     points.push_back({2 * weight, k % 2, mu * std::sinh(A * c), mu * e, e});
   }
-  return std::exp(-M * (distance < cap ? d : capped_rate * cap));
+  const double rate_d = distance < cap ? d * (1 + rate.grazing_slope * std::max(0.0, A - 2.5)) : rate.capped * cap;
+  return 2 * std::exp(-M * rate_d);
 }
 
 /// mu = 0: only phi < pi/2 is visible, where u_max is infinite. n.l <= cos(phi) vanishes at pi/2
@@ -191,7 +212,8 @@ HalfVectorQuadrature::HalfVectorQuadrature(QuadratureOrder order) : order_(order
     throw std::invalid_argument(
         "HalfVectorQuadrature: orders must be >= 1 (>= 3 in s), panel width > 0");
   }
-  null_factor_ = std::pow(null_rho(order.n_s), -(order.n_s + 1));
+  null_rho_ = null_rate(order.n_s, order.panel_width);
+  null_factor_ = std::pow(null_rho_, -(order.n_s + 1));
   grazing_rule_ = {gauss_legendre(order.n_grazing), gauss_legendre(order.n_grazing_check)};
 }
 
@@ -226,14 +248,14 @@ HalfVectorQuadrature::SRules HalfVectorQuadrature::s_rules(double W, const Quadr
   return s;
 }
 
-double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip, double capped_rate,
+double HalfVectorQuadrature::phi_nodes(double mu, double s_cap, double phi_strip, ThetaRate rate,
                                        std::vector<PhiNode>& nodes) const {
   const double sin_v = std::sqrt(std::max(0.0, 1 - mu * mu));
   // Below mu = 1e-300 e^A would overflow; the view is then grazing to any precision.
   thread_local std::vector<PhiPoint> points;
   double ratio = 0;
   if (mu > 1e-300) {
-    ratio = theta_rule(mu, sin_v, order_.n_phi, phi_strip, capped_rate, points);
+    ratio = theta_rule(mu, sin_v, order_, phi_strip, rate, points);
   } else {
     grazing_rule(grazing_rule_[0], grazing_rule_[1], points);
   }
@@ -302,27 +324,41 @@ constexpr QuadratureOrder ladder_order(int n_s, int n_phi, bool single_precision
   return o;
 }
 
+/// The cheapest double rule found below 1e-9 on the DFG table: 8 nodes per panel fill the
+/// kernel's 8-lane blocks exactly (7 leave a lane of each block at an edge panel or a bottom rule
+/// empty), on panels 1.2 wide (fewer nodes than 7 on 0.9 at the same accuracy); 11 theta steps per
+/// unit strip, 0.8 fewer per unit of A above 1.3; the rule in u from s = -0.5 (on [0, 0.61 alpha]
+/// at most, as far from the profile's poles at u = +-i alpha, relative to its length, as a panel).
+constexpr QuadratureOrder wide_panel_order() {
+  QuadratureOrder o = ladder_order(8, 11, false);
+  o.panel_width = 1.2;
+  o.s_bottom = -0.5;
+  o.n_phi_grazing_slope = 0.8;
+  return o;
+}
+
 }  // namespace
 
 const PerLevel<QuadratureLevel>& quadrature_levels() {
   // Measured on the 128 x 128 DFG table (max estimate; max true error against a rule beyond the
-  // finest level; time on 1 thread, bench/quadrature_bench.cpp, 2-core AVX-512 Zen 5 machine
-  // under load from other builds). Every texel's estimate bounds its true error at every level,
-  // on this table and on the 32 x 32 E table (tests/tables/dfg_estimate_test.cpp). The float
-  // levels' estimates are their rounding term, ~5e-7 where A ~ 1; their true error, ~1.2e-7,
-  // is float rounding.
+  // finest level; bench/quadrature_bench.cpp). Every texel's estimate bounds its true error at
+  // every level, on this table and on the 32 x 32 E table (tests/tables/dfg_estimate_test.cpp).
+  // The float levels' estimates are their rounding term, ~5e-7 where A ~ 1; their true error,
+  // ~1.2e-7, is float rounding. `fine`, the default tolerance's level, is the cheapest double
+  // rule (wide_panel_order): 780 nodes per texel against 971 for 7 nodes on panels 0.9 wide with
+  // n_phi 12 (est 2.6e-10, err 1.3e-10), 0.68x its time.
   static const PerLevel<QuadratureLevel> levels{
-      // est 5.05e-7, err 9.0e-8
-      {ladder_order(6, 10, true), 5.1e-7},
-      // est 5.05e-7, err 1.1e-7
-      {ladder_order(6, 12, true), 5.1e-7},
-      // est 4.8e-7, err 1.3e-7
+      // est 4.77e-7, err 1.1e-7
+      {ladder_order(6, 10, true), 4.8e-7},
+      // est 4.77e-7, err 1.4e-7
+      {ladder_order(6, 12, true), 4.8e-7},
+      // est 4.77e-7, err 1.2e-7
       {ladder_order(7, 12, true), 4.8e-7},
-      // est 2.6e-10, err 1.3e-10
-      {ladder_order(7, 12, false), 2.6e-10},
-      // est 2.7e-11, err 6.6e-12 (the skipped G2 layers, within layer_threshold)
+      // est 5.2e-10, err 1.65e-10
+      {wide_panel_order(), 5.3e-10},
+      // est 2.6e-11, err 6.6e-12 (the skipped G2 layers, within layer_threshold)
       {QuadratureOrder{}, 2.7e-11},
-      // est 1.0e-14, err 1.4e-15 (rounding)
+      // est 7.7e-15, err 1.1e-15 (rounding)
       {ladder_order(10, 20, false, 1e-15), 1.0e-14}};
   return levels;
 }

@@ -42,13 +42,20 @@
 //   - in theta, the trapezoid rule of M steps nests the one of M / 2 (its even nodes, Trefethen &
 //     Weideman 2014, sec. 3), whose sum is free; |Q_M - Q_{M/2}| is the error of Q_{M/2}, and
 //     Q_M's is that times exp(-M d) for a singularity at distance d (the error of M steps falls
-//     like exp(-2 M d)). Where d is capped (mu -> 1) the integrand's own features set the rate,
-//     measured at no less than 0.75 of the cap on the DFG table (its B channel), and at the cap
-//     itself for GGX's E (Integrand::capped_rate).
+//     like exp(-2 M d)), twice that (the difference can sit near a zero of its oscillation).
+//     Where d is capped (mu -> 1) the integrand's own features set the rate, measured at no less
+//     than 0.75 of the cap on the DFG table (its B channel), and at the cap itself for GGX's E
+//     (Integrand::capped_rate); towards grazing view height-correlated GGX converges faster than
+//     d (Integrand::grazing_rate_slope). The check rule has at least 5 steps where d is not
+//     capped: with 4 it is not yet converging at its asymptotic rate (mu 0.66 to 0.78 missed by
+//     up to 50x).
 //   - in s, two null rules per panel, w P_{n-1} and w P_{n-2} on the n Gauss nodes (Berntsen &
 //     Espelid 1991), measure the Legendre coefficients a_{n-1}, a_{n-2}; for coefficients
-//     falling like rho^-k the Gauss error, set by a_{2n}, is rho^-(n + 1) times them: rho = 5,
-//     below every rate measured on the DFG and E tables (5.4 to 7; rho = 3 below 7 nodes).
+//     falling like rho^-k the Gauss error, set by a_{2n}, is rho^-(n + 1) a_{n-1} or
+//     rho^-(n + 2) a_{n-2}, the larger: rho = 5 on panels W = 0.9 wide, below every rate
+//     measured on the DFG and E tables (5.4 to 7; rho = 3 below 7 nodes), and for other widths
+//     scaled with the panel's Bernstein ellipse to the power 0.7 (W = 1.2: 4.13, below the 4.5
+//     measured there with 8 nodes).
 //     They run at the check rule's phi nodes only (half the cost), |.| taken per phi node so
 //     that phi nodes do not cancel, weighted x2.
 //   - the channels share the nodes: each channel's estimate is the largest quadrature error of
@@ -56,12 +63,13 @@
 //     content of ungraded G2 layers and rounding.
 // Measured on the default tables at every level of the ladder (tests/tables/dfg_estimate_test.cpp;
 // eavg_estimate_test.cpp for E_avg over these E), every texel's estimate bounds its true error,
-// and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 2.0
-// to 9.1; E 32 x 32: 3.1 to 8.8). The model holds at the ladder's
-// orders (n_s >= 7, n_phi >= 12 in double); at lower orders the check rule of M / 2 steps is not
-// yet converging at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes`
-// partial sums, so its bits do not depend on the vector width, the thread count or which texels
-// share a column.
+// and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 3.2
+// to 6.9; E 32 x 32: 3.0 to 6.9). The model holds at the ladder's orders (in double, n_s >= 7
+// on panels 0.9 wide with n_phi >= 12, or 8 on panels 1.2 wide with n_phi 11 and
+// n_phi_grazing_slope 0.8); at lower orders the check rule of M / 2 steps is not yet converging
+// at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes` partial sums,
+// so its bits do not depend on the vector width, the thread count or which texels share a
+// column.
 //
 // Speed against accuracy: quadrature_levels() lists rules from the cheapest to the most accurate.
 // The kernel is bound by the throughput of one square root and one division per node, which float
@@ -131,9 +139,9 @@ struct BeckmannProfile {
 };
 
 /// Panel layout and orders of the rule. Lower orders and coarser layouts give cheaper, less
-/// accurate rules. The error estimate's model (header, "The error estimate") is validated for
-/// n_s >= 7 and n_phi >= 12 in double (at lower orders the check rule of n_phi / 2 steps is not
-/// yet converging at its asymptotic rate, and the estimate may fall short) and, in float, where
+/// accurate rules. The error estimate's model (header, "The error estimate") is validated at the
+/// ladder's orders in double (at lower orders the check rule of n_phi / 2 steps is not yet
+/// converging at its asymptotic rate, and the estimate may fall short) and, in float, where
 /// rounding sets it. The defaults reach a true error of 7e-12 and an estimate of 3e-11 on the
 /// DFG table.
 struct QuadratureOrder {
@@ -141,6 +149,11 @@ struct QuadratureOrder {
   /// Trapezoid intervals on theta in [0, pi] per unit of 1 / Im(theta) of the nearest
   /// singularity: the error falls like exp(-2 n_phi).
   int n_phi = 14;
+  /// Intervals per unit saved per unit of A = asinh(tan(theta_v)) above 1.3 (mu < 0.6): towards
+  /// grazing view the theta rule errs less at the same n_phi (on the DFG table at mu = 0.004, 28
+  /// steps err by 3e-10, as 12 do at mu = 0.5, where n_phi = 12 asks for 50), so n_phi - this
+  /// (A - 1.3) per unit do there. 0: n_phi everywhere.
+  double n_phi_grazing_slope = 0;
   int n_grazing = 8;  ///< mu = 0 only: Gauss-Legendre nodes per graded phi panel
   int n_grazing_check = 6;  ///< mu = 0 only: the check rule's, on the same panels
   double panel_width = 0.9;  ///< W: width in s of the panels away from the edge
@@ -152,6 +165,16 @@ struct QuadratureOrder {
   /// Evaluate the integrand in float where it can be (an integrand offering `row<float>`, a
   /// profile with float_rows, and t^2 < 2^60 at every node of the texel; double elsewhere).
   bool single_precision = false;
+};
+
+/// How fast an integrand's theta rule converges, in units of the modelled strip distance d: where
+/// d is capped (mu -> 1) the integrand's own features set the rate, `capped` times the cap (0.75:
+/// the slowest measured on the DFG table, channel B at mu ~ 0.8); elsewhere
+/// d (1 + grazing_slope max(0, A - 2.5)), A = asinh(tan(theta_v)), for an integrand measured to
+/// converge faster than d towards grazing view.
+struct ThetaRate {
+  double capped = 0.75;
+  double grazing_slope = 0;
 };
 
 /// A rule of the accuracy ladder.
@@ -193,6 +216,8 @@ class HalfVectorQuadrature {
                         std::span<Estimate<N>> out) const;
 
   const QuadratureOrder& order() const { return order_; }
+  /// The rate the null rules in s assume (header, "The error estimate").
+  double null_rho() const { return null_rho_; }
 
   /// Profiles may ask for panels in s up to this many times narrower than panel_width.
   static constexpr int max_divisor = 2;
@@ -225,8 +250,8 @@ class HalfVectorQuadrature {
   /// rule against its check rule, error(value) / error(check) = exp(-M d) for the trapezoid rule
   /// of M steps and strip distance d; 0 where the rules do not nest (mu = 0: the check rule is
   /// a second Gauss-Legendre rule, whose difference estimates its own error, and is not scaled).
-  /// Where d is capped, the rate is `capped_rate` times the cap.
-  double phi_nodes(double mu, double s_cap, double phi_strip, double capped_rate,
+  /// Where d is capped, the rate is `rate.capped` times the cap.
+  double phi_nodes(double mu, double s_cap, double phi_strip, ThetaRate rate,
                    std::vector<PhiNode>& nodes) const;
 
   /// Node offsets below the top, shared by every column: u = u_top * e, 1 - u / u_max =
@@ -319,8 +344,8 @@ class HalfVectorQuadrature {
                       std::span<Estimate<N>> out) const;
 
   QuadratureOrder order_;
-  /// rho^-(n + 1) for the n-point rule in s (header, "The error estimate").
-  double null_factor_ = 0;
+  /// rho and rho^-(n + 1) for the n-point rule in s (header, "The error estimate").
+  double null_rho_ = 0, null_factor_ = 0;
   struct LazySRules {
     std::once_flag built;
     SRules rules;
@@ -374,16 +399,14 @@ concept FloatRows = Integrand::Profile::float_rows && requires(const Integrand& 
   f.template row<float>(0.5, 0.5);
 };
 
-/// Where the strip distance d is capped (mu -> 1), the integrand's own features set the theta
-/// rule's rate: Integrand::capped_rate times the cap if it states one (measured on its tables),
-/// else 0.75, the slowest measured on the DFG table (channel B at mu ~ 0.8).
+/// The theta rule's convergence rate as the integrand states it (measured on its tables), or the
+/// defaults (ThetaRate): Integrand::capped_rate, Integrand::grazing_rate_slope.
 template <class Integrand>
-constexpr double capped_rate() {
-  if constexpr (requires { Integrand::capped_rate; }) {
-    return Integrand::capped_rate;
-  } else {
-    return 0.75;
-  }
+constexpr ThetaRate theta_rate() {
+  ThetaRate r;
+  if constexpr (requires { Integrand::capped_rate; }) r.capped = Integrand::capped_rate;
+  if constexpr (requires { Integrand::grazing_rate_slope; }) r.grazing_slope = Integrand::grazing_rate_slope;
+  return r;
 }
 
 /// The per-texel functor of an integrand in the arithmetic Real.
@@ -536,7 +559,7 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
   lay.resize(rows);
   const NodeTable& t = s.table;
   const double theta_ratio =
-      phi_nodes(mu, Profile::s_cap, Profile::phi_strip, half_vector_detail::capped_rate<Integrand>(), phi);
+      phi_nodes(mu, Profile::s_cap, Profile::phi_strip, half_vector_detail::theta_rate<Integrand>(), phi);
   for (const PhiNode& p : phi) {
     int most_levels = 0, most_panels = 0, most_tops = 0;
     for (int j = 0; j < rows; ++j) {
@@ -598,7 +621,7 @@ Estimate<N> HalfVectorQuadrature::texel_estimate(const half_vector_detail::Block
   for (int c = 0; c < N; ++c) {
     const double difference = std::abs(value[c] - check[c]);
     const double theta = nested ? difference * theta_ratio : difference;
-    const double s = null_factor_ * std::max(null1[c], null2[c]);
+    const double s = null_factor_ * std::max(null1[c], null2[c] / null_rho_);
     quadrature = std::max(quadrature, theta + s);
     largest = std::max(largest, std::abs(value[c]));
   }

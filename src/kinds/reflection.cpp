@@ -4,14 +4,15 @@
 namespace brdfbake::reflection {
 
 std::string method_description(Level level) {
-  const QuadratureOrder& o = half_vector_rule(level).order();
+  const HalfVectorQuadrature& rule = half_vector_rule(level);
+  const QuadratureOrder& o = rule.order();
   return "deterministic quadrature over the half vector in double precision: Gauss-Legendre "
          "panels in s = ln(tan(theta_h) / alpha) ending at the n.l = 0 edge and graded towards it, "
          "times a trapezoid rule in phi_h after T cos(phi) = sinh(asinh(T) cos(theta)); " +
-         std::to_string(o.n_s) + " nodes per panel and " + std::to_string(o.n_phi) +
+         std::to_string(o.n_s) + " nodes per panel " + format_number(o.panel_width, 3) + " wide and " + std::to_string(o.n_phi) +
          " steps per unit strip, error estimate from the same nodes = |value - the trapezoid rule "
-         "of half the steps| x its modelled convergence ratio + the panels' null rules x " +
-         std::string(o.n_s >= 7 ? "5" : "3") + "^-" + std::to_string(o.n_s + 1) + " + bounds for skipped layers + rounding (level " + name(level) + ")";
+         "of half the steps| x twice its modelled convergence ratio + the panels' null rules x " +
+         format_number(rule.null_rho(), 3) + "^-" + std::to_string(o.n_s + 1) + " + bounds for skipped layers + rounding (level " + name(level) + ")";
 }
 
 std::string monte_carlo_description(const McSettings& mc) {

@@ -154,15 +154,19 @@ template <class Density, class MaskingForm, class Weights>
 struct Integrand {
   static constexpr int channels = Weights::count;
   using Profile = typename Density::Profile;
+  static constexpr bool ggx_height_correlated =
+      std::is_same_v<Density, GgxDensity> && std::is_same_v<MaskingForm, GgxHeightCorrelated<>>;
   /// The theta rule's rate where the strip distance is capped, in units of the cap
-  /// (integrate/half_vector_quadrature.h: half_vector_detail::capped_rate): the DFG's B channel
-  /// converges the slowest, at 0.75; the E of height-correlated GGX, alone, at the cap itself
-  /// (measured on the E table at every level, tests/tables/dfg_estimate_test.cpp; the other
-  /// models' E keep 0.75, unmeasured).
-  static constexpr double capped_rate = std::is_same_v<Weights, Albedo> && std::is_same_v<Density, GgxDensity> &&
-                                                std::is_same_v<MaskingForm, GgxHeightCorrelated<>>
-                                            ? 1.0
-                                            : 0.75;
+  /// (integrate/half_vector_quadrature.h: ThetaRate): the DFG's B channel converges the slowest,
+  /// at 0.75; the E of height-correlated GGX, alone, at the cap itself (measured on the E table at
+  /// every level, tests/tables/dfg_estimate_test.cpp; the other models' E keep 0.75, unmeasured).
+  static constexpr double capped_rate = ggx_height_correlated && std::is_same_v<Weights, Albedo> ? 1.0 : 0.75;
+  /// Towards grazing view (A = asinh(tan(theta_v)) > 2.5, mu < 0.16) height-correlated GGX
+  /// converges faster than the strip distance d says: the rate d (1 + 0.07 (A - 2.5)) still bounds
+  /// every texel of the DFG and E tables at every level (dfg_estimate_test; the largest error
+  /// there converges at 1.56 d at mu = 0.004, where this says 1.26 d); the other models keep d
+  /// (unmeasured).
+  static constexpr double grazing_rate_slope = ggx_height_correlated ? (std::is_same_v<Weights, Albedo> ? 0.15 : 0.07) : 0.0;
 
   /// One texel's integrand in the arithmetic Real: double, or float for the quadrature's float
   /// kernel.

@@ -68,6 +68,10 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
     EXPECT_LE(largest_estimate, sharpness * largest_error)
         << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error "
         << largest_error;
+    if (level == Level::fine) {
+      // The default tolerance's level is the cheapest rule measured below 1e-9 on these tables.
+      EXPECT_LT(largest_error, 1e-9) << table;
+    }
     if (level == Level::finest) {
       // The reference is right to within the finest level's estimate.
       EXPECT_LT(largest_error, 1e-14) << table;

@@ -327,13 +327,13 @@ constexpr QuadratureOrder ladder_order(int n_s, int n_phi, bool single_precision
 /// The cheapest double rule found below 1e-9 on the DFG table: 8 nodes per panel fill the
 /// kernel's 8-lane blocks exactly (7 leave a lane of each block at an edge panel or a bottom rule
 /// empty), on panels 1.2 wide (fewer nodes than 7 on 0.9 at the same accuracy); 11 theta steps per
-/// unit strip, 0.8 fewer per unit of A above 1.3; the rule in u from s = -0.5 (on [0, 0.61 alpha]
+/// unit strip, 0.6 fewer per unit of A above 1.3; the rule in u from s = -0.5 (on [0, 0.61 alpha]
 /// at most, as far from the profile's poles at u = +-i alpha, relative to its length, as a panel).
 constexpr QuadratureOrder wide_panel_order() {
   QuadratureOrder o = ladder_order(8, 11, false);
   o.panel_width = 1.2;
   o.s_bottom = -0.5;
-  o.n_phi_grazing_slope = 0.8;
+  o.n_phi_grazing_slope = 0.6;
   return o;
 }
 
@@ -345,8 +345,8 @@ const PerLevel<QuadratureLevel>& quadrature_levels() {
   // every level, on this table and on the 32 x 32 E table (tests/tables/dfg_estimate_test.cpp).
   // The float levels' estimates are their rounding term, ~5e-7 where A ~ 1; their true error,
   // ~1.2e-7, is float rounding. `fine`, the default tolerance's level, is the cheapest double
-  // rule (wide_panel_order): 780 nodes per texel against 971 for 7 nodes on panels 0.9 wide with
-  // n_phi 12 (est 2.6e-10, err 1.3e-10), 0.68x its time.
+  // rule (wide_panel_order): 789 nodes per texel against 971 for 7 nodes on panels 0.9 wide with
+  // n_phi 12 (est 2.6e-10, err 1.3e-10), 0.70x its time (paired, 1 thread).
   static const PerLevel<QuadratureLevel> levels{
       // est 4.77e-7, err 1.1e-7
       {ladder_order(6, 10, true), 4.8e-7},
@@ -354,8 +354,8 @@ const PerLevel<QuadratureLevel>& quadrature_levels() {
       {ladder_order(6, 12, true), 4.8e-7},
       // est 4.77e-7, err 1.2e-7
       {ladder_order(7, 12, true), 4.8e-7},
-      // est 5.2e-10, err 1.65e-10
-      {wide_panel_order(), 5.3e-10},
+      // est 4.6e-10, err 1.65e-10
+      {wide_panel_order(), 4.6e-10},
       // est 2.6e-11, err 6.6e-12 (the skipped G2 layers, within layer_threshold)
       {QuadratureOrder{}, 2.7e-11},
       // est 7.7e-15, err 1.1e-15 (rounding)

@@ -63,10 +63,10 @@
 //     content of ungraded G2 layers and rounding.
 // Measured on the default tables at every level of the ladder (tests/tables/dfg_estimate_test.cpp;
 // eavg_estimate_test.cpp for E_avg over these E), every texel's estimate bounds its true error,
-// and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 3.2
+// and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 2.8
 // to 6.9; E 32 x 32: 3.0 to 6.9). The model holds at the ladder's orders (in double, n_s >= 7
 // on panels 0.9 wide with n_phi >= 12, or 8 on panels 1.2 wide with n_phi 11 and
-// n_phi_grazing_slope 0.8); at lower orders the check rule of M / 2 steps is not yet converging
+// n_phi_grazing_slope 0.6); at lower orders the check rule of M / 2 steps is not yet converging
 // at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes` partial sums,
 // so its bits do not depend on the vector width, the thread count or which texels share a
 // column.

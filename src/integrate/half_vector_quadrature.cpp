@@ -97,8 +97,9 @@ constexpr int min_nested_steps = 10;
 /// with d the distance of the singularity; where the distance is capped, the integrand's own
 /// features set the rate, `rate.capped` times the cap, and towards grazing view it may converge
 /// faster than d says (ThetaRate, as the integrand states it: half_vector_detail::theta_rate).
-/// Twice that ratio: where the error of M / 2 steps is near a zero of its oscillation in alpha
-/// the difference underrates it (measured: by up to 1.03x at mu = 0.57, alpha = 1).
+/// Twice that ratio: at single texels the errors do not fall at the modelled rate from M / 2 steps
+/// to M (measured on the DFG table at `fine`: short of it by up to 1.03x at mu = 0.57, alpha = 1,
+/// and at mu = 0.004, alpha = 0.04).
 /// Steps: n_phi per unit of 1 / d, fewer towards grazing view (QuadratureOrder::
 /// n_phi_grazing_slope), and at least `min_nested_steps` where d is not capped.
 double theta_rule(double mu, double sin_v, const QuadratureOrder& order, double strip, ThetaRate rate,

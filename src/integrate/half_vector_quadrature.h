@@ -42,7 +42,7 @@
 //   - in theta, the trapezoid rule of M steps nests the one of M / 2 (its even nodes, Trefethen &
 //     Weideman 2014, sec. 3), whose sum is free; |Q_M - Q_{M/2}| is the error of Q_{M/2}, and
 //     Q_M's is that times exp(-M d) for a singularity at distance d (the error of M steps falls
-//     like exp(-2 M d)), twice that (the difference can sit near a zero of its oscillation).
+//     like exp(-2 M d)), twice that (single texels fall short of the modelled rate).
 //     Where d is capped (mu -> 1) the integrand's own features set the rate, measured at no less
 //     than 0.75 of the cap on the DFG table (its B channel), and at the cap itself for GGX's E
 //     (Integrand::capped_rate); towards grazing view height-correlated GGX converges faster than

@@ -81,13 +81,31 @@ double legendre(int k, double x) {
   return p1;
 }
 
+const LegendreAtNodes& legendre_at_nodes(int n) {
+  const Rule1D& rule = gauss_legendre(n);
+  static std::mutex lock;
+  static std::map<int, LegendreAtNodes> cache;  // node addresses stay valid as the map grows
+  std::lock_guard<std::mutex> guard(lock);
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    LegendreAtNodes p;
+    for (int i = 0; i < n; ++i) {
+      const double x = 2 * rule.x[i] - 1;
+      p.p1.push_back(legendre(n - 1, x));
+      p.p2.push_back(legendre(n - 2, x));
+    }
+    it = cache.emplace(n, std::move(p)).first;
+  }
+  return it->second;
+}
+
 NullRules null_rules(const Rule1D& rule) {
   const int n = rule.size();
+  const LegendreAtNodes& p = legendre_at_nodes(n);
   NullRules r;
   for (int i = 0; i < n; ++i) {
-    const double x = 2 * rule.x[i] - 1;
-    r.null1.push_back(rule.w[i] * legendre(n - 1, x));
-    r.null2.push_back(rule.w[i] * legendre(n - 2, x));
+    r.null1.push_back(rule.w[i] * p.p1[i]);
+    r.null2.push_back(rule.w[i] * p.p2[i]);
   }
   return r;
 }

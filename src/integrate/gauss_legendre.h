@@ -20,6 +20,13 @@ const Rule1D& gauss_legendre(int n);
 /// Legendre polynomial P_k at x in [-1, 1] (three-term recurrence; P_{-1} = 0).
 double legendre(int k, double x);
 
+/// P_{n-1} and P_{n-2} at the nodes of the n-point rule (at 2 x_i - 1): what its null rules
+/// (below) weigh. Computed once per n.
+struct LegendreAtNodes {
+  std::vector<double> p1, p2;
+};
+const LegendreAtNodes& legendre_at_nodes(int n);
+
 /// The weights of the two null rules of an n-point Gauss-Legendre rule (n >= 3) on [0, 1]:
 /// w_i P_{n-1}(2 x_i - 1) and w_i P_{n-2}(2 x_i - 1). Applied to f they integrate P_{n-1} f
 /// and P_{n-2} f, so they give 0 on polynomials of degree n - 2 and n - 3 and measure the

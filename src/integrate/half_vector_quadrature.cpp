@@ -18,11 +18,10 @@ namespace {
 /// NullRules, on the panel).
 template <class Table>
 void add_weights(const Rule1D& rule, int i, double w, Table& t) {
-  const int n = rule.size();
-  const double x = 2 * rule.x[i] - 1;
+  const LegendreAtNodes& p = legendre_at_nodes(rule.size());
   t.w.push_back(w);
-  t.null1.push_back(w * legendre(n - 1, x));
-  t.null2.push_back(w * legendre(n - 2, x));
+  t.null1.push_back(w * p.p1[i]);
+  t.null2.push_back(w * p.p2[i]);
 }
 
 /// The null rules' measure of the Legendre coefficients a_{n-1}, a_{n-2} becomes an error estimate

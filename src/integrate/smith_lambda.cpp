@@ -267,33 +267,13 @@ BRDFBAKE_VECTOR_CLONES void lambda_terms(const IsotropicNdf& ndf, const ViewAngl
   }
 }
 
-/// The null rules P_{n-1} and P_{n-2} (Legendre polynomials on the panel) at the n Gauss nodes:
-/// sum_i w_i f_i P_k(x_i) measures f's Legendre coefficient a_k, exactly for polynomials of degree
-/// up to 2n - 1 - k (Berntsen & Espelid 1991). The terms summed carry the weights w_i already, so
-/// these are gauss_legendre.h's null rules without them.
-struct LegendreAtNodes {
-  std::vector<double> p1, p2;
-};
-
-LegendreAtNodes compute_null_rules(int n) {
-  const Rule1D& rule = gauss_legendre(n);
-  LegendreAtNodes r;
-  for (int i = 0; i < n; ++i) {
-    const double x = 2 * rule.x[i] - 1;
-    r.p1.push_back(legendre(n - 1, x)), r.p2.push_back(legendre(n - 2, x));
-  }
-  return r;
-}
-
-/// The null rules of n nodes, computed once (as gauss_legendre's rules are).
+/// The null rules P_{n-1} and P_{n-2} (Legendre polynomials on the panel) at the n Gauss nodes
+/// (gauss_legendre.h's legendre_at_nodes): sum_i w_i f_i P_k(x_i) measures f's Legendre
+/// coefficient a_k, exactly for polynomials of degree up to 2n - 1 - k (Berntsen & Espelid 1991).
+/// The terms summed carry the weights w_i already.
 const LegendreAtNodes& lambda_null_rules(int n) {
   if (n < 3) throw std::invalid_argument("lambda_numeric: the null-rule estimate needs at least 3 nodes per panel");
-  static std::mutex lock;
-  static std::map<int, LegendreAtNodes> rules;  // addresses stay valid as the map grows
-  std::lock_guard<std::mutex> guard(lock);
-  auto it = rules.find(n);
-  if (it == rules.end()) it = rules.emplace(n, compute_null_rules(n)).first;
-  return it->second;
+  return legendre_at_nodes(n);
 }
 
 /// |null rule| rho^-(n + 1) bounds a panel's Gauss error to within a factor: measured, true /

@@ -10,6 +10,7 @@
 #include <exception>
 #include <mutex>
 #include <numeric>
+#include <thread>
 #include <vector>
 
 #include "parallel_module/abi.h"
@@ -28,13 +29,52 @@ std::atomic<int> thread_cap{0};
 constexpr ModuleSpec parallel_spec{"libbrdfbake_tbb.so", "BRDFBAKE_PARALLEL_MODULE", BRDFBAKE_BUILD_PARALLEL_MODULE,
                                    BRDFBAKE_PARALLEL_MODULE_SYMBOL, BRDFBAKE_PARALLEL_MODULE_ABI, "oneTBB", "libtbb-dev"};
 
-/// How long the calling thread works alone before the rest of the items go to the pool: about what
-/// loading the module and starting oneTBB's threads costs (~2 ms measured for a 2x2 bake), so that
-/// a table done sooner never starts them, and one that is not loses at most this much of its
-/// parallel time (usually one item's: the pace of the first items tells), once per process: after the first hand-over the pool is running, and later
-/// tables share from their first item. Which thread runs an item changes no value (see parallel.h).
+/// How long the calling thread works alone before it starts the pool: about what loading the
+/// module and starting oneTBB's threads costs (~2 ms measured for a 2x2 bake), so that a table
+/// done sooner never starts them. Usually the pace of the first items tells sooner (a 128 x 128 DFG
+/// after its first column). Which thread runs an item changes no value (see parallel.h).
 constexpr std::chrono::microseconds serial_start{3000};
-std::atomic<bool> pool_running{false};
+
+/// The pool, started on a thread of its own: loading the module, oneTBB and its allocator library
+/// and starting the workers took 3-8 ms of a default-recipe bake's wall time when the calling
+/// thread waited for it; it keeps baking instead and hands over once the pool is up. Started at
+/// most once per process, and always joined by the parallel_items call that started it, so no
+/// thread outlives the work that needed it.
+class PoolStart {
+ public:
+  /// Starts loading (once); true once the pool is up (or the module is missing).
+  bool ready() {
+    std::call_once(started_, [this] {
+      begun_ = true;
+      loader_ = std::thread([this] {
+        const LoadedModule<brdfbake_parallel_module>& pool = loaded_module<brdfbake_parallel_module>(parallel_spec);
+        if (pool.table) pool.table->run(0, 64, thread_cap, [](void*, int) {}, nullptr);  // starts the workers
+        table_ = pool.table;
+        up_ = true;
+      });
+    });
+    return up_;
+  }
+  bool begun() const { return begun_; }
+  ~PoolStart() {  // a loader started early whose pool no run used (the bake failed first)
+    if (loader_.joinable()) loader_.join();
+  }
+  /// Joins the loader (waiting for it if need be): the module's table, or nullptr if there is none.
+  const brdfbake_parallel_module* join() {
+    std::lock_guard<std::mutex> guard(lock_);
+    if (loader_.joinable()) loader_.join();
+    return table_;
+  }
+
+ private:
+  std::once_flag started_;
+  std::atomic<bool> begun_{false}, up_{false};
+  std::mutex lock_;
+  std::thread loader_;
+  const brdfbake_parallel_module* table_ = nullptr;
+};
+
+PoolStart pool_start;
 
 /// The stride of the order items run in: coprime with `count` and near count / golden ratio, so
 /// that the items done at any moment sample every part of the table alike, and the ETA drawn from
@@ -98,26 +138,39 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   // everything, and the module (its pool, its allocator library) is never loaded.
   const auto start = std::chrono::steady_clock::now();
   const bool may_share = !serial_only && worker_count() > 1;
+  // Whatever happens (an item may throw), a loader this call may have started is joined before it
+  // returns.
+  struct JoinLoader {
+    ~JoinLoader() {
+      if (pool_start.begun()) pool_start.join();
+    }
+  } join_loader;
   int k = 0;
-  for (; k < count && !stop_requested() && !(may_share && pool_running); ++k) {
-    // Hand over once the items done so far say the whole run would take longer than serial_start
-    // (a 128 x 128 DFG after its first column), and in any case after serial_start.
-    const auto elapsed = std::chrono::steady_clock::now() - start;
-    if (may_share && k > 0 && (elapsed > serial_start || elapsed / k * count > serial_start)) break;
+  for (; k < count && !stop_requested(); ++k) {
+    if (may_share && (pool_start.begun() || k > 0)) {
+      // Start the pool once the items done so far say the run would outlast serial_start (or it
+      // has), and hand over as soon as it is up.
+      const auto elapsed = std::chrono::steady_clock::now() - start;
+      const bool long_run = pool_start.begun() || elapsed > serial_start || elapsed / k * count > serial_start;
+      if (long_run && pool_start.ready()) break;
+    }
     run(k);
   }
+  const brdfbake_parallel_module* pool = pool_start.begun() ? pool_start.join() : nullptr;
   if (k < count && !stop_requested()) {
-    const LoadedModule<brdfbake_parallel_module>& pool = loaded_module<brdfbake_parallel_module>(parallel_spec);
-    if (!pool.table) {  // no module (not installed): the calling thread does the rest
+    if (!pool) {  // no module (not installed): the calling thread does the rest
       for (; k < count && !stop_requested(); ++k) run(k);
     } else {
       ModuleRun r{run};
-      pool_running = true;
-      pool.table->run(k, count, thread_cap, ModuleRun::body, &r);
+      pool->run(k, count, thread_cap, ModuleRun::body, &r);
       if (r.failure) std::rethrow_exception(r.failure);
     }
   }
   throw_if_stopped();
+}
+
+void start_pool_early() {
+  if (!serial_only && worker_count() > 1) pool_start.ready();
 }
 
 int worker_count() {

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <set>
 
+#include "brdfbake/integrate/parallel.h"
 #include "platform/cancel.h"
 #include "platform/atomic_file.h"
 #include "io/check.h"
@@ -265,11 +266,33 @@ std::vector<TableReport> BakeReport::summaries() const {
   return s;
 }
 
+namespace {
+
+/// Whether a bake is big enough to start the pool before its first table: 4096 texels or more
+/// (a 64 x 64 table of the cheapest kind is ~2 ms of work; the pool takes ~4 ms of CPU to start,
+/// on the core that is idle while the recipe and the output directory are prepared). Combined
+/// and auto-sized tables count as big. A smaller bake starts it only if its pace calls for it
+/// (parallel_items).
+bool worth_a_pool(const Specs& specs) {
+  int64_t texels = 0;
+  for (const TableJob* job : specs) {
+    const Job* single = std::get_if<Job>(job);
+    if (!single || single->auto_size || single->size.empty()) return true;
+    int64_t n = 1;
+    for (int s : single->size) n *= s;
+    texels += n;
+  }
+  return texels >= 4096;
+}
+
+}  // namespace
+
 BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& o) {
   const Specs specs = select_tables(recipe, o.only);
   if (o.output_dir && o.output_dir->empty()) throw UserError("-o: the output directory must not be empty");
   if (o.report && o.report->empty()) throw UserError("--report: the file name must not be empty");
   const auto threads = thread_limit(o.threads);
+  if (worth_a_pool(specs)) start_pool_early();
   if (o.update && o.check.empty()) throw UserError("--update: needs --check DIR, the golden directory it writes");
   if (!o.check.empty() && !o.update && !std::filesystem::is_directory(o.check)) {
     throw UserError("--check " + o.check + ": not a directory of golden tables (--update creates it)");

@@ -24,6 +24,11 @@ using ProgressFn = std::function<void(double fraction)>;
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
                     const std::function<double(int)>& weight = {});
 
+/// Starts oneTBB's pool now, on a thread of its own, for a caller that knows that work worth
+/// sharing is coming (a bake of many texels): the pool loads while the caller prepares, on a core
+/// that would idle. Does nothing under a one-thread limit; returns at once.
+void start_pool_early();
+
 /// How many workers parallel_items may use now: 1 under a one-thread limit, else the
 /// WorkerLimit's count, at most the cores this process may run on.
 int worker_count();

@@ -17,8 +17,7 @@ namespace {
 /// Appends node i of a rule with weight `w` (in ds) and its null-rule weights (gauss_legendre.h:
 /// NullRules, on the panel).
 template <class Table>
-void add_weights(const Rule1D& rule, int i, double w, Table& t) {
-  const LegendreAtNodes& p = legendre_at_nodes(rule.size());
+void add_weights(const LegendreAtNodes& p, int i, double w, Table& t) {
   t.w.push_back(w);
   t.null1.push_back(w * p.p1[i]);
   t.null2.push_back(w * p.p2[i]);
@@ -46,9 +45,10 @@ double null_rate(int n, double W) {
 /// Appends a Gauss-Legendre panel [d0, d1] in delta (weights in ds = d delta).
 template <class Table>
 void add_panel(double d0, double d1, const Rule1D& rule, Table& t) {
+  const LegendreAtNodes& p = legendre_at_nodes(rule.size());
   for (int i = 0; i < rule.size(); ++i) {
     const double delta = d0 + (d1 - d0) * rule.x[i];
-    add_weights(rule, i, (d1 - d0) * rule.w[i], t);
+    add_weights(p, i, (d1 - d0) * rule.w[i], t);
     t.e.push_back(std::exp(-delta));
     t.m.push_back(-std::expm1(-delta));
   }
@@ -59,8 +59,9 @@ void add_panel(double d0, double d1, const Rule1D& rule, Table& t) {
 /// unused); either way ds = du / u = dy / y.
 template <class Table>
 void add_rule_in_y(double e_1, bool top, const Rule1D& rule, Table& t) {
+  const LegendreAtNodes& p = legendre_at_nodes(rule.size());
   for (int i = 0; i < rule.size(); ++i) {
-    add_weights(rule, i, rule.w[i] / rule.x[i], t);
+    add_weights(p, i, rule.w[i] / rule.x[i], t);
     t.e.push_back(top ? e_1 / rule.x[i] : e_1 * rule.x[i]);
     t.m.push_back(top ? 0.0 : 1 - e_1 * rule.x[i]);
   }

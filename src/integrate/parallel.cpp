@@ -38,8 +38,8 @@ constexpr std::chrono::microseconds serial_start{3000};
 /// The pool, started on a thread of its own: loading the module, oneTBB and its allocator library
 /// and starting the workers took 3-8 ms of a default-recipe bake's wall time when the calling
 /// thread waited for it; it keeps baking instead and hands over once the pool is up. Started at
-/// most once per process, and always joined by the parallel_items call that started it, so no
-/// thread outlives the work that needed it.
+/// most once per process, and always joined by what started it (the parallel_items call, or an
+/// EarlyPoolStart), so no thread outlives the work that needed it.
 class PoolStart {
  public:
   /// Starts loading (once); true once the pool is up (or the module is missing).
@@ -56,7 +56,7 @@ class PoolStart {
     return up_;
   }
   bool begun() const { return begun_; }
-  ~PoolStart() {  // a loader started early whose pool no run used (the bake failed first)
+  ~PoolStart() {  // never joinable here: its starter (a parallel_items call, an EarlyPoolStart) joined it
     if (loader_.joinable()) loader_.join();
   }
   /// Joins the loader (waiting for it if need be): the module's table, or nullptr if there is none.
@@ -169,8 +169,12 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   throw_if_stopped();
 }
 
-void start_pool_early() {
-  if (!serial_only && worker_count() > 1) pool_start.ready();
+EarlyPoolStart::EarlyPoolStart(bool worth) {
+  if (worth && !serial_only && worker_count() > 1) pool_start.ready();
+}
+
+EarlyPoolStart::~EarlyPoolStart() {
+  if (pool_start.begun()) pool_start.join();
 }
 
 int worker_count() {

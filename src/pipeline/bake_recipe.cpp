@@ -292,7 +292,7 @@ BakeReport bake_recipe(const Recipe& recipe, const PipelineOptions& o) {
   if (o.output_dir && o.output_dir->empty()) throw UserError("-o: the output directory must not be empty");
   if (o.report && o.report->empty()) throw UserError("--report: the file name must not be empty");
   const auto threads = thread_limit(o.threads);
-  if (worth_a_pool(specs)) start_pool_early();
+  const EarlyPoolStart pool(worth_a_pool(specs));
   if (o.update && o.check.empty()) throw UserError("--update: needs --check DIR, the golden directory it writes");
   if (!o.check.empty() && !o.update && !std::filesystem::is_directory(o.check)) {
     throw UserError("--check " + o.check + ": not a directory of golden tables (--update creates it)");

@@ -24,10 +24,18 @@ using ProgressFn = std::function<void(double fraction)>;
 void parallel_items(int count, const std::function<void(int)>& item, const ProgressFn& progress,
                     const std::function<double(int)>& weight = {});
 
-/// Starts oneTBB's pool now, on a thread of its own, for a caller that knows that work worth
-/// sharing is coming (a bake of many texels): the pool loads while the caller prepares, on a core
-/// that would idle. Does nothing under a one-thread limit; returns at once.
-void start_pool_early();
+/// While alive, oneTBB's pool is starting on a thread of its own (if `worth` and more than one
+/// worker is allowed), for a caller that knows that work worth sharing is coming (a bake of many
+/// texels): the pool loads while the caller prepares, on a core that would idle. Its destructor
+/// waits for the start to finish, so that no loader thread outlives the bake that started it (one
+/// still starting oneTBB when a failed bake returned from main crashed in the static destructors).
+class EarlyPoolStart {
+ public:
+  explicit EarlyPoolStart(bool worth);
+  ~EarlyPoolStart();
+  EarlyPoolStart(const EarlyPoolStart&) = delete;
+  EarlyPoolStart& operator=(const EarlyPoolStart&) = delete;
+};
 
 /// How many workers parallel_items may use now: 1 under a one-thread limit, else the
 /// WorkerLimit's count, at most the cores this process may run on.

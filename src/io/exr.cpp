@@ -71,6 +71,16 @@ struct CoreStream {
   }
 };
 
+/// An OpenEXRCore decoding or encoding pipeline, destroyed when it goes out of scope: a chunk that
+/// fails midway (a hostile file) must not leak the buffers the pipeline holds (found by the EXR
+/// fuzzer).
+template <class Pipeline, exr_result_t (*destroy)(exr_const_context_t, Pipeline*)>
+struct CorePipeline {
+  exr_const_context_t ctxt;
+  Pipeline p;
+  ~CorePipeline() { destroy(ctxt, &p); }
+};
+
 /// An OpenEXRCore context, finished when it goes out of scope (finish() reports the result: a
 /// written file's offset table is written then).
 struct CoreContext {
@@ -136,7 +146,8 @@ void write_chunks(exr_context_t ctxt, const std::vector<uint8_t>& pixels, const 
   const int n = static_cast<int>(names.size());
   int32_t lines = 0;
   check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
-  exr_encode_pipeline_t encoder = EXR_ENCODE_PIPELINE_INITIALIZER;
+  CorePipeline<exr_encode_pipeline_t, exr_encoding_destroy> owned{ctxt, EXR_ENCODE_PIPELINE_INITIALIZER};
+  exr_encode_pipeline_t& encoder = owned.p;
   for (int y = 0; y < h; y += lines) {
     exr_chunk_info_t chunk;
     check(exr_write_scanline_chunk_info(ctxt, 0, y, &chunk));
@@ -153,7 +164,6 @@ void write_chunks(exr_context_t ctxt, const std::vector<uint8_t>& pixels, const 
     if (y == 0) check(exr_encoding_choose_default_routines(ctxt, 0, &encoder));
     check(exr_encoding_run(ctxt, 0, &encoder));
   }
-  check(exr_encoding_destroy(ctxt, &encoder));
 }
 
 }  // namespace
@@ -411,7 +421,8 @@ std::vector<float> read_pixels(exr_const_context_t ctxt, const ExrLayout& l, con
   std::vector<float> pixels(static_cast<size_t>(l.width * l.height) * l.names.size());
   exr_storage_t storage;
   check(exr_get_storage(ctxt, 0, &storage));
-  exr_decode_pipeline_t decoder = EXR_DECODE_PIPELINE_INITIALIZER;
+  CorePipeline<exr_decode_pipeline_t, exr_decoding_destroy> owned{ctxt, EXR_DECODE_PIPELINE_INITIALIZER};
+  exr_decode_pipeline_t& decoder = owned.p;
   bool first = true;
   if (storage == EXR_STORAGE_SCANLINE) {
     int32_t lines = 0;
@@ -434,7 +445,6 @@ std::vector<float> read_pixels(exr_const_context_t ctxt, const ExrLayout& l, con
   } else {
     throw ReadError(path + ": a deep EXR part is not a table brdfbake reads");
   }
-  check(exr_decoding_destroy(ctxt, &decoder));
   return pixels;
 }
 

@@ -73,7 +73,8 @@ struct CoreStream {
 
 /// An OpenEXRCore decoding or encoding pipeline, destroyed when it goes out of scope: a chunk that
 /// fails midway (a hostile file) must not leak the buffers the pipeline holds (found by the EXR
-/// fuzzer).
+/// fuzzer). `p` starts value-initialised, all zero, as OpenEXRCore's *_PIPELINE_INITIALIZER
+/// (whose `{0}` C++ warns about).
 template <class Pipeline, exr_result_t (*destroy)(exr_const_context_t, Pipeline*)>
 struct CorePipeline {
   exr_const_context_t ctxt;
@@ -146,7 +147,7 @@ void write_chunks(exr_context_t ctxt, const std::vector<uint8_t>& pixels, const 
   const int n = static_cast<int>(names.size());
   int32_t lines = 0;
   check(exr_get_scanlines_per_chunk(ctxt, 0, &lines));
-  CorePipeline<exr_encode_pipeline_t, exr_encoding_destroy> owned{ctxt, EXR_ENCODE_PIPELINE_INITIALIZER};
+  CorePipeline<exr_encode_pipeline_t, exr_encoding_destroy> owned{ctxt, {}};
   exr_encode_pipeline_t& encoder = owned.p;
   for (int y = 0; y < h; y += lines) {
     exr_chunk_info_t chunk;
@@ -421,7 +422,7 @@ std::vector<float> read_pixels(exr_const_context_t ctxt, const ExrLayout& l, con
   std::vector<float> pixels(static_cast<size_t>(l.width * l.height) * l.names.size());
   exr_storage_t storage;
   check(exr_get_storage(ctxt, 0, &storage));
-  CorePipeline<exr_decode_pipeline_t, exr_decoding_destroy> owned{ctxt, EXR_DECODE_PIPELINE_INITIALIZER};
+  CorePipeline<exr_decode_pipeline_t, exr_decoding_destroy> owned{ctxt, {}};
   exr_decode_pipeline_t& decoder = owned.p;
   bool first = true;
   if (storage == EXR_STORAGE_SCANLINE) {

@@ -45,8 +45,11 @@ TEST(ParallelItems, ShortWorkStaysOnTheCallingThread) {
 
 TEST(ParallelItems, WorkLongerThanThePoolsStartGoesToTheWorkersEachItemOnce) {
   if (worker_count() < 2) GTEST_SKIP() << "one core";
-  const Record r = run_items(40, 1);  // ~40 ms of work: past the 3 ms the caller works alone
-  for (int i = 0; i < 40; ++i) EXPECT_EQ(r.runs[i], 1) << i;
+  // ~400 ms of work: far past the 3 ms the caller works alone and the pool's start, which took
+  // over 80 ms under AddressSanitizer on a loaded CI machine (with 40 items the caller had done
+  // them all by then).
+  const Record r = run_items(400, 1);
+  for (int i = 0; i < 400; ++i) EXPECT_EQ(r.runs[i], 1) << i;
   EXPECT_GE(r.threads.size(), 2u);
   const Record again = run_items(3, 0);  // the pool runs now: even short work is shared at once
   for (int i = 0; i < 3; ++i) EXPECT_EQ(again.runs[i], 1) << i;

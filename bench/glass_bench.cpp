@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <vector>
 
@@ -77,7 +78,12 @@ void BM_GlassLadder(benchmark::State& state) {
     true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[i]);
     if (i % 3 < 2) part_true[i % 3] = std::max(part_true[i % 3], e), part_estimate[i % 3] = std::max(part_estimate[i % 3], t.error[i]);
     if (e > 1e-15) cover = std::min(cover, t.error[i] / e);
-    unbounded += e > t.error[i] + ref.error[i];  // the reference's own estimate counts
+    if (e > t.error[i] + ref.error[i]) {  // the reference's own estimate counts
+      ++unbounded;
+      const size_t texel = i / 3;
+      std::fprintf(stderr, "%s: unbounded texel (%zu, %zu, %zu) channel %zu: error %.3g, estimate %.3g, reference's %.3g\n",
+                   std::string(name(level)).c_str(), texel % 12, texel / 12 % 12, texel / 144, i % 3, e, t.error[i], ref.error[i]);
+    }
   }
   state.SetLabel(std::string(name(level)));
   state.counters["cpu_ms_per_texel"] = cpu_ms / double(state.iterations()) / double(t.values.size() / 3);

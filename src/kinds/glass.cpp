@@ -12,26 +12,30 @@
 // integrals once (only F(c) and the masking of t change with eta); the refraction integrand of the
 // default model (GGX, the Beta masking, its Gamma ratio in two logs and an exp: glass_masking.h)
 // and its reflection integrand (GGX, height-correlated) are branch-free loops, vectorised.
-// Error estimates. Refraction, integrated anew for every eta (~75% of a bake), is computed at
-// one order only: its estimate is the sum over panels (in psi per outer node, then in c) of the
-// decay of each panel's last four Legendre coefficients, from null rules on the value's own nodes
-// (glass_null_rules.h; Berntsen & Espelid 1991), carried to the rule's degree. Reflection, whose
-// psi integrals serve every eta of a column, keeps max |value - the same panels at two lower
-// orders|: the error of Gauss-Legendre panels at the grazing layer of its G2 (n.l ~ mu)
-// oscillates in sign with the order, which the coefficients do not show (the null rules fell
-// short of it by up to 250x at production); so does a smooth refraction's loss (albedo_on). On
-// a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
-// tests/tables/glass_estimate_test.cpp) the estimate bounds every value of every level but
-// finest beyond the 20-node rule's own estimate; the max estimate is 8.4x the max true error at
-// production, 98x at fine, 160x at medium and 1100 - 13000x at coarse and draft, whose
-// reflection estimate comes from 3 - 4 nodes per panel. Refraction's null rules overstate its
-// error by 1e5 - 1e7 on some texels (fine: 1.6e-7 stated where the error is 4e-14): the last four
-// coefficients of panels at the NDF lobe, at the clustered edges and of the widest outer panels
-// are pre-asymptotic (a_{n-4} small by chance, or a polynomial part of degree n - 2), and a
-// sharper carry (the power squared, or to the 3/2) left values unbounded on that table (squared:
-// 3 at fine, 432 at coarse; 3/2: 93 at coarse). Refraction's true error is 100x below
-// reflection's at every level, but that estimate holds a lower refraction order back (at
-// production, 9 nodes per panel in psi: 12x the true error; 9 in c: 8.5e-8 stated on the 16^3).
+// Orders and error estimates. Refraction, integrated anew for every eta (~80% of a bake), converges
+// ~100x faster than reflection at the same order, and reflection's psi integrals serve every eta
+// of a column (~7% of a bake): each level integrates reflection at two nodes per panel more than
+// refraction (one at production), so that the two parts' errors are of one size (GlassRule).
+// Refraction's estimate is the sum over panels (in psi per outer node, then in c) of the decay of
+// each panel's last four Legendre coefficients, from null rules on the value's own nodes
+// (glass_null_rules.h; Berntsen & Espelid 1991), carried to the rule's degree. These overstate a
+// resolved refraction by 1e5 - 1e7 on some texels (fine: 6.5e-7 stated where the error is 1e-13):
+// the last four coefficients of panels at the NDF lobe decay faster and faster (a_{n-1} / a_{n-2}
+// ~ 0.14 where a_{n-2} / a_{n-3} ~ 0.26), which a constant carry cannot see, and a sharper carry
+// (the power squared, or to the 3/2) left values unbounded (squared: 3 at fine, 432 at coarse; 3/2:
+// 93 at coarse). So where a texel's null-rule estimate exceeds its level's trust (~half the
+// level's reflection estimate), it is capped by max |value - the same panels at one and two nodes
+// fewer|, an extra pass on 5% of the texels at fine. Reflection keeps max |value - the same panels
+// at two and three nodes fewer|: the error of Gauss-Legendre panels at the grazing layer of its
+// G2 (n.l ~ mu) oscillates in sign with the order, which the coefficients do not show (the null
+// rules fell short of it by up to 250x); so does a smooth refraction's loss (albedo_on). Measured
+// on a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
+// tests/tables/glass_estimate_test.cpp), every value of every level is bounded but 4 at
+// production and finest whose errors (< 7e-13) are the reference's own; the max estimate is
+// 2.6x the max true error at finest, 5.5x at production, 9.5x at fine, 29x at medium, 490x at
+// coarse and 1100x at draft, where refraction's capped estimate (the difference to 5 and 4 nodes)
+// is still 1e3 its error. On the default 16^3 table (method = "auto" at 1e-7) medium states
+// 7.8e-8 where its true error is ~2e-9, and is auto's level.
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -58,9 +62,27 @@ namespace {
 
 constexpr double eps = 0x1p-53;
 
-/// Gauss-Legendre nodes per panel, in c and in psi, at each ladder level, draft ... finest.
-constexpr PerLevel<int> glass_orders{5, 6, 7, 8, 10, 14};
-int order_at(Level level) { return glass_orders[level]; }
+/// The rule of one ladder level: Gauss-Legendre nodes per panel (in c and in psi) of each part,
+/// and where refraction's null-rule estimate is checked against lower orders.
+struct GlassRule {
+  /// Refraction's order: its integrand, per eta, is ~80% of a bake, and it converges ~100x
+  /// faster than reflection's at the same order (the G2 layer at grazing views is reflection's).
+  int refraction;
+  /// Reflection's order, above refraction's: its psi integrals serve every eta of a column
+  /// (~7% of a bake at fine), and its error is what a level's error is.
+  int reflection;
+  /// Refraction's null-rule estimate above this is capped by the difference to the same panels
+  /// at one and two nodes fewer (albedo_on). The null rules overstate a resolved refraction by
+  /// up to 1e7 (their last four coefficients decay faster than the carry assumes); the
+  /// threshold, ~half the level's max reflection estimate on the default 16^3 table, limits the
+  /// extra passes to the few texels where that overstatement would be the table's estimate
+  /// (fine: 5% of the texels).
+  double trust;
+};
+
+/// The ladder, draft ... finest; glass_albedo_at_order's rule at `order` is {order, order, inf}.
+constexpr PerLevel<GlassRule> glass_rules{{5, 7, 3e-7}, {6, 8, 1e-7}, {7, 9, 3e-8}, {8, 10, 1e-8}, {10, 11, 1e-9}, {14, 16, 1e-10}};
+const GlassRule& rule_at(Level level) { return glass_rules[level]; }
 
 /// Everything one texel's integrand needs.
 struct Texel {
@@ -478,14 +500,16 @@ Texel texel_of(const GlassModel& model, double mu, double alpha, double eta) {
 
 namespace {
 
-/// The nodes of both parts at one texel: reflection at the value's order and two lower ones (its
-/// estimate), refraction at the value's order (its estimate from the null rules) and, made only
-/// for a smooth refraction's loss, at the two lower ones too.
+/// The nodes of both parts at one texel: reflection at its order and two lower ones (its
+/// estimate), refraction at its order (its estimate from the null rules) and, made when first
+/// needed, at lower orders: one and two nodes fewer where the null rules are capped, two and three
+/// fewer for a smooth refraction's loss.
 struct TexelNodes {
-  HalfVectorNodes reflection[3], transmission[3];
+  HalfVectorNodes reflection[3];
+  std::array<HalfVectorNodes, glass_null::max_order + 1> transmission;  ///< by order
+  std::array<bool, glass_null::max_order + 1> made{};  ///< transmission[order] made for this texel
   Texel refraction;  ///< the texel refraction's nodes were made for (refraction_texel)
-  int order = 0;
-  bool lower_transmission = false;  ///< transmission[1], [2] made
+  GlassRule rule{};
   bool with_error = true;  ///< reflection[1], [2] made: albedo_on estimates the error
 };
 
@@ -503,24 +527,37 @@ Texel refraction_texel(const Texel& t, double eta_max) {
   return r;
 }
 
-/// Fills `n` with the nodes of t at `order` nodes per panel (not the lower orders of refraction),
-/// refraction's graded for the etas up to eta_max that share them; reflection's lower orders
-/// only `with_error`.
-void make_texel_nodes(const Texel& t, int order, double eta_max, bool with_error, TexelNodes& n) {
-  const std::array<int, 3> orders = difference_orders(order);
+/// Fills `n` with the nodes of t under `rule` (refraction's at its order only: lower orders are
+/// made by transmission_nodes when needed), refraction's graded for the etas up to eta_max that
+/// share them; reflection's lower orders only `with_error`.
+void make_texel_nodes(const Texel& t, const GlassRule& rule, double eta_max, bool with_error, TexelNodes& n) {
+  const std::array<int, 3> orders = difference_orders(rule.reflection);
   for (int k = 0; k < (with_error ? 3 : 1); ++k) make_half_vector_nodes(t, false, gauss_legendre(orders[k]), n.reflection[k]);
   n.refraction = refraction_texel(t, eta_max);
-  make_half_vector_nodes(n.refraction, true, gauss_legendre(order), n.transmission[0]);
-  n.order = order, n.lower_transmission = false, n.with_error = with_error;
+  n.made.fill(false);
+  make_half_vector_nodes(n.refraction, true, gauss_legendre(rule.refraction), n.transmission[rule.refraction]);
+  n.made[rule.refraction] = true;
+  n.rule = rule, n.with_error = with_error;
 }
 
-/// A part's value and, `with_error`, max |value - the same panels at two lower orders| (+ rounding).
-Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nodes)[3], bool with_error) {
-  const double high = part_at_eta(t, part, nodes[0]).value;
-  if (!with_error) return {{high}, {0}};
-  const double low = part_at_eta(t, part, nodes[1]).value, lower = part_at_eta(t, part, nodes[2]).value;
-  // Two lower orders, lest one of them agree with the value by chance (a sign change of its error).
-  return {{high}, {std::max(std::abs(high - low), std::abs(high - lower)) + 256 * eps * std::abs(high)}};
+/// Refraction's nodes at `order`, made on first use for the texel of `n`.
+const HalfVectorNodes& transmission_nodes(TexelNodes& n, int order) {
+  if (!n.made[order]) make_half_vector_nodes(n.refraction, true, gauss_legendre(order), n.transmission[order]), n.made[order] = true;
+  return n.transmission[order];
+}
+
+/// max |high - the same part on two lower rules' nodes| (+ rounding): two lower orders, lest one
+/// of them agree with the value by chance (a sign change of its error).
+double difference_error(const Texel& t, Part part, double high, const HalfVectorNodes& low, const HalfVectorNodes& lower) {
+  const double d_low = std::abs(high - part_at_eta(t, part, low).value), d_lower = std::abs(high - part_at_eta(t, part, lower).value);
+  return std::max(d_low, d_lower) + 256 * eps * std::abs(high);
+}
+
+/// A part's value on nodes[0] and, `with_error`, difference_error on nodes[1], nodes[2].
+Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes& high, const HalfVectorNodes& low,
+                          const HalfVectorNodes& lower, bool with_error) {
+  const double value = part_at_eta(t, part, high).value;
+  return {{value}, {with_error ? difference_error(t, part, value, low, lower) : 0}};
 }
 
 /// The albedo at t.eta on nodes made for it (or for any eta >= 1 if t.eta >= 1), with its error
@@ -531,26 +568,34 @@ Estimate<1> by_difference(const Texel& t, Part part, const HalfVectorNodes (&nod
 /// cost little. So is a smooth refraction's loss, whose F(v.h) at |eta - 1| < 1e-4 rises from 0
 /// to 1 within c ~ sqrt(eta^2 - 1) of 0, which no panel resolves (the null rules missed it by
 /// 25x). Refraction's estimate is the null rules' (part_at_eta): its integrand, per eta, is where
-/// the time goes. Without n.with_error, reflection's and a smooth loss's errors are 0.
+/// the time goes. Where that estimate exceeds the rule's trust, it is capped by the difference to
+/// the same panels at one and two nodes fewer (min of the two: each bounds the error on the
+/// tables of glass_estimate_test). Without n.with_error, reflection's and a smooth loss's errors
+/// are 0.
 Estimate<2> albedo_on(const Texel& t, TexelNodes& n) {
   Estimate<2> e;
-  const Estimate<1> r = by_difference(t, Part::reflection, n.reflection, n.with_error);
+  const Estimate<1> r = by_difference(t, Part::reflection, n.reflection[0], n.reflection[1], n.reflection[2], n.with_error);
   e.value[0] = r.value[0], e.error[0] = r.error[0];
+  const int order = n.rule.refraction;
   if (t.smooth_refraction) {
     // A smooth refraction passes 1 - F at every visible normal, whose weights integrate to 1
     // exactly (Heitz 2014 eq. 7): E_T is 1 minus the loss, which keeps it below 1 (the rule's
     // own sum of the visible normals is off by ~4e-12 at its finest level).
-    if (n.with_error && !n.lower_transmission) {
-      const std::array<int, 3> orders = difference_orders(n.order);
-      for (int k = 1; k < 3; ++k) make_half_vector_nodes(n.refraction, true, gauss_legendre(orders[k]), n.transmission[k]);
-      n.lower_transmission = true;
+    const double loss = part_at_eta(t, Part::smooth_loss, n.transmission[order]).value;
+    e.value[1] = 1 - loss;
+    if (n.with_error) {
+      const std::array<int, 3> orders = difference_orders(order);
+      e.error[1] = difference_error(t, Part::smooth_loss, loss, transmission_nodes(n, orders[1]), transmission_nodes(n, orders[2]));
     }
-    const Estimate<1> loss = by_difference(t, Part::smooth_loss, n.transmission, n.with_error);
-    e.value[1] = 1 - loss.value[0], e.error[1] = loss.error[0];
     return e;
   }
-  const PanelSum sum = part_at_eta(t, Part::transmission, n.transmission[0]);
-  e.value[1] = sum.value, e.error[1] = sum.error + 256 * eps * sum.value;
+  const PanelSum sum = part_at_eta(t, Part::transmission, n.transmission[order]);
+  double error = sum.error;
+  if (n.with_error && error > n.rule.trust) {
+    error = std::min(error, difference_error(t, Part::transmission, sum.value, transmission_nodes(n, order - 1),
+                                             transmission_nodes(n, order - 2)));
+  }
+  e.value[1] = sum.value, e.error[1] = error + 256 * eps * sum.value;
   return e;
 }
 
@@ -560,11 +605,11 @@ Estimate<2> smooth_albedo(double mu, double eta) {
   return {{f, 1 - f}, {4 * eps, 4 * eps}};
 }
 
-/// glass_albedo at every eta of `etas` (one column of a table) at `order` nodes per panel, the
-/// estimates of reflection complete only `with_error` (glass_eavg's lower outer order needs only
-/// values). The nodes of every eta >= 1 are the same, and made once.
+/// glass_albedo at every eta of `etas` (one column of a table) under `rule`, the estimates of
+/// reflection complete only `with_error` (glass_eavg's lower outer order needs only values). The
+/// nodes of every eta >= 1 are the same, and made once.
 std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, double alpha, const std::vector<double>& etas,
-                                       int order, bool with_error = true) {
+                                       const GlassRule& rule, bool with_error = true) {
   std::vector<Estimate<2>> out;
   if (alpha == 0) {
     for (const double eta : etas) out.push_back(smooth_albedo(mu, eta));
@@ -577,11 +622,11 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
   for (const double eta : etas) {
     const Texel t = texel_of(model, mu, alpha, eta);
     if (eta < 1) {
-      make_texel_nodes(t, order, eta, with_error, own);
+      make_texel_nodes(t, rule, eta, with_error, own);
       out.push_back(albedo_on(t, own));
       continue;
     }
-    if (!made) make_texel_nodes(t, order, eta_max, with_error, shared), made = true;
+    if (!made) make_texel_nodes(t, rule, eta_max, with_error, shared), made = true;
     out.push_back(albedo_on(t, shared));
   }
   return out;
@@ -590,11 +635,11 @@ std::vector<Estimate<2>> albedo_column(const GlassModel& model, double mu, doubl
 }  // namespace
 
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level) {
-  return albedo_column(model, mu, alpha, {eta}, order_at(level))[0];
+  return albedo_column(model, mu, alpha, {eta}, rule_at(level))[0];
 }
 
 Estimate<2> glass_albedo_at_order(const GlassModel& model, double mu, double alpha, double eta, int order) {
-  return albedo_column(model, mu, alpha, {eta}, order)[0];
+  return albedo_column(model, mu, alpha, {eta}, {order, order, INFINITY})[0];
 }
 
 GlassModel glass_model(const Job& spec) {
@@ -622,16 +667,19 @@ void store(Table& t, size_t texel, const Estimate<2>& e) {
 }
 
 std::string rule_description(Level level) {
+  const GlassRule& r = rule_at(level);
   return "deterministic quadrature over the microfacet normal h in double precision, polar "
          "coordinates about v (c = v.h, azimuth psi): Gauss-Legendre panels in c split at total "
          "internal reflection and where the horizons of the reflected and refracted directions "
          "appear (nodes clustered there), graded towards the NDF lobe at h = n; in psi panels "
          "ending exactly at those horizons and graded towards psi = 0; " +
-         std::to_string(order_at(level)) + " nodes per panel; error estimate of reflection (and of a smooth "
-         "refraction's loss) = max |value - the same panels at " + std::to_string(order_at(level) - 2) + " or " +
-         std::to_string(order_at(level) - 3) + " nodes|, of refraction = the sum over panels of the decay of their last "
-         "four Legendre coefficients (null rules on the value's own nodes) carried to the rule's degree; + rounding "
-         "(level " + name(level) + ")";
+         std::to_string(r.reflection) + " nodes per panel for reflection, " + std::to_string(r.refraction) +
+         " for refraction; error estimate of reflection = max |value - the same panels at " + std::to_string(r.reflection - 2) +
+         " or " + std::to_string(r.reflection - 3) + " nodes| (of a smooth refraction's loss at " + std::to_string(r.refraction - 2) +
+         " or " + std::to_string(r.refraction - 3) + "), of refraction = the sum over panels of the decay of their last "
+         "four Legendre coefficients (null rules on the value's own nodes) carried to the rule's degree, above " +
+         format_number(r.trust) + " capped by max |value - the same panels at " + std::to_string(r.refraction - 1) + " or " +
+         std::to_string(r.refraction - 2) + " nodes|; + rounding (level " + name(level) + ")";
 }
 
 /// The refraction masking G2_T of a form, written out with its source.
@@ -700,12 +748,12 @@ std::vector<std::vector<int>> eta_groups(const std::vector<double>& etas) {
 /// 2 integral E(mu) mu dmu of both parts on the mu rule `outer` for every eta of `etas` (which
 /// share the rule's critical cosine); the inner estimates add up in the error (complete only
 /// `with_error`: the lower outer order needs only values).
-std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas, int order,
-                                    bool with_error) {
+std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, double alpha, const std::vector<double>& etas,
+                                    const GlassRule& rule, bool with_error) {
   std::vector<Estimate<2>> sum(etas.size());
   for (int i = 0; i < outer.size(); ++i) {
     throw_if_stopped();  // per node (a column of albedos): one average can take minutes at the finest level
-    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, order, with_error);
+    const std::vector<Estimate<2>> e = albedo_column(m, outer.x[i], alpha, etas, rule, with_error);
     for (size_t k = 0; k < etas.size(); ++k) {
       for (int c = 0; c < 2; ++c) {
         sum[k].value[c] += 2 * outer.x[i] * outer.w[i] * e[k].value[c];
@@ -717,14 +765,15 @@ std::vector<Estimate<2>> average_on(const GlassModel& m, const Rule1D& outer, do
 }
 
 /// E_avg of both parts at every eta of `etas` (one group of eta_groups): the mu rule at the
-/// level's order, its estimate |the difference from the same panels at two nodes fewer| + the
+/// level's refraction order, its estimate |the difference from the same panels at two nodes fewer| + the
 /// albedos' estimates (the null rules, tried on the mu rule, stated 1.6e-6 on the rows of
 /// glass_estimate_test where this states < 2e-7).
 std::vector<Estimate<2>> glass_averages(const GlassModel& m, double alpha, const std::vector<double>& etas, Level level) {
-  const int order = order_at(level);
+  const GlassRule& rule = rule_at(level);
+  const int order = rule.refraction;
   const double eta = etas.front();  // the critical cosine of all
-  const auto high = average_on(m, mu_rule(gauss_legendre(order), alpha, eta), alpha, etas, order, true);
-  const auto low = average_on(m, mu_rule(gauss_legendre(order - 2), alpha, eta), alpha, etas, order, false);
+  const auto high = average_on(m, mu_rule(gauss_legendre(order), alpha, eta), alpha, etas, rule, true);
+  const auto low = average_on(m, mu_rule(gauss_legendre(order - 2), alpha, eta), alpha, etas, rule, false);
   std::vector<Estimate<2>> out(etas.size());
   for (size_t k = 0; k < etas.size(); ++k) {
     for (int c = 0; c < 2; ++c) {
@@ -753,7 +802,7 @@ Table bake_glass(const Job& spec, const ProgressFn& progress) {
   const Level level = spec.level();
   const std::vector<double> etas = etas_of(spec, t.axes[2]);
   parallel_items(nx * ny, [&](int i) {  // a column over the IOR axis: its texels share their nodes
-    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, order_at(level));
+    const auto column = albedo_column(m, t.axes[0].parameter_at(i % nx), t.axes[1].parameter_at(i / nx), etas, rule_at(level));
     for (size_t z = 0; z < etas.size(); ++z) store(t, i + z * layer, column[z]);
   }, progress);
   describe(t, spec, rule_description(level));
@@ -779,8 +828,8 @@ Table bake_glass_eavg(const Job& spec, const ProgressFn& progress) {
     }
   }, progress);
   describe(t, spec, "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards mu = 0 and split "
-                    "at the critical cosine (" + std::to_string(order_at(level)) +
-                    " and " + std::to_string(order_at(level) - 2) +
+                    "at the critical cosine (" + std::to_string(rule_at(level).refraction) +
+                    " and " + std::to_string(rule_at(level).refraction - 2) +
                     " nodes per panel; estimate = their difference + the inner estimates), E by " + rule_description(level));
   return t;
 }
@@ -820,12 +869,12 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// default 16^3 glass table (texel centres, perceptual roughness, IOR 1 ... 3 entering, GGX, the
 /// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
-/// Re-measured after c = 1 stopped being clustered for mu > 0 (glass: 2.09e-3, 1.06e-4, 2.03e-6,
-/// 6.55e-7, 2.36e-8, 4.11e-10; glass_eavg: 7.3e-4, 2.05e-5, 6.06e-7, 4.71e-8, 6.2e-10).
-/// glass' finest measured 4.1e-10; 8.1e-10 (the earlier rule's) is kept as the tolerance floor.
-/// glass_eavg's finest is the earlier rule's, not re-measured.
-constexpr PerLevel<double> glass_expected_error{2.1e-3, 1.1e-4, 2.1e-6, 6.6e-7, 2.4e-8, 8.1e-10};
-constexpr PerLevel<double> glass_eavg_expected_error{7.3e-4, 2.1e-5, 6.1e-7, 4.8e-8, 6.2e-10, 1e-11};
+/// Re-measured when reflection's order rose above refraction's and refraction's null rules were
+/// capped (glass: 7.54e-5, 1.49e-6, 7.79e-8, 2.99e-8, 8.2e-9, 2.61e-10; glass_eavg: 7e-5, 1.24e-6,
+/// 3.04e-8, 6.04e-9, 1.5e-10). glass' finest measured 2.6e-10; 8.1e-10 (an earlier rule's) is
+/// kept as the tolerance floor. glass_eavg's finest is an earlier rule's, not re-measured.
+constexpr PerLevel<double> glass_expected_error{7.6e-5, 1.5e-6, 7.8e-8, 3e-8, 8.2e-9, 8.1e-10};
+constexpr PerLevel<double> glass_eavg_expected_error{7e-5, 1.3e-6, 3.1e-8, 6.1e-9, 1.5e-10, 1e-11};
 
 }  // namespace
 

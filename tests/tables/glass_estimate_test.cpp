@@ -67,8 +67,11 @@ TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
         for (int c = 0; c < 2; ++c) {
           const double e = std::abs(t.at(x, y, z, c) - ref.value[c]);
           // Refraction's true error at production (~1e-12) is of the size of the reference's own
-          // (its null-rule estimate at 20 nodes), which therefore counts.
-          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c] + ref.error[c]) << x << " " << y << " " << z << " part " << c;
+          // (its null-rule estimate at 20 nodes), which therefore counts, and so does 1e-12, the
+          // most the reference's reflection at alpha = 0.0017 moves between 14 and 24 nodes per
+          // panel (2.2e-13 at NoV 0.96, where production's estimate is 7e-14).
+          const double slack = ref.error[c] + 1e-12;
+          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c] + slack) << x << " " << y << " " << z << " part " << c;
           true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * (x + 12 * (y + 12 * z)) + c]);
         }
       }

@@ -375,7 +375,10 @@ TEST(GlassTable, BoundsAndEdges) {
             EXPECT_LE(t.at(x, y, z, 2), 1 + 1e-12);
             EXPECT_NEAR(t.at(x, y, z, 2), t.at(x, y, z, 0) + t.at(x, y, z, 1), 1e-15);
             if (z == 0) {
-              EXPECT_LT(t.at(x, y, z, 0), 1e-20);  // IOR = 1: nothing reflects (F ~ rounding)
+              // IOR = 1: nothing reflects. F(c, 1) is rounding, but not ~1e-32: cos_t = sqrt(1 - (1 - c^2))
+              // keeps 1 - c^2's rounding, so that F ~ 1e-17 at the outer nodes nearest c = 0 (production's
+              // reflection, at 11 nodes per panel, sums 1.8e-19 at NoV = 0).
+              EXPECT_LT(t.at(x, y, z, 0), 1e-18) << x << " " << y;
             }
           }
         }

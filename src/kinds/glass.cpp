@@ -31,11 +31,12 @@
 // rules fell short of it by up to 250x); so does a smooth refraction's loss (albedo_on). Measured
 // on a 12 x 12 x 4 table against the rule at 20 nodes per panel (bench/glass_bench.cpp,
 // tests/tables/glass_estimate_test.cpp), every value of every level is bounded but 4 at
-// production and finest whose errors (< 7e-13) are the reference's own; the max estimate is
-// 2.6x the max true error at finest, 5.5x at production, 9.5x at fine, 29x at medium, 490x at
-// coarse and 1100x at draft, where refraction's capped estimate (the difference to 5 and 4 nodes)
-// is still 1e3 its error. On the default 16^3 table (method = "auto" at 1e-7) medium states
-// 7.8e-8 where its true error is ~2e-9, and is auto's level.
+// production and finest (reflection at alpha = 0.0017, NoV = 0.96: errors of 4e-14 - 6e-13, 3x
+// their estimates, below the tests' floor of 1e-12); the max estimate is 2.6x the max true error
+// at finest, 5.5x at production, 9.5x at fine, 29x at medium, 490x at coarse and 1100x at draft,
+// where refraction's estimate, capped by the difference to 5 and 4 (4 and 3) nodes, is still ~500x
+// its error. On the default 16^3 table (method = "auto" at 1e-7) medium states 7.8e-8 where its
+// true error is ~2e-9, and is auto's level.
 #include "kinds/glass.h"
 
 #include <algorithm>

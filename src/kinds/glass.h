@@ -32,8 +32,9 @@ struct GlassModel {
 /// Beckmann width alpha and relative IOR eta = n_t / n_i, by the quadrature of glass.cpp at ladder
 /// level `level`, with its error estimates.
 Estimate<2> glass_albedo(const GlassModel& model, double mu, double alpha, double eta, Level level);
-/// The same at `order` (5 ... 24) nodes per panel: the ladder's rule past its finest level, a
-/// reference for the estimates' tests.
+/// The same at `order` (5 ... 24) nodes per panel for both parts (the ladder integrates reflection
+/// at more nodes than refraction), refraction's null-rule estimate uncapped: the ladder's rule
+/// past its finest level, a reference for the estimates' tests.
 Estimate<2> glass_albedo_at_order(const GlassModel& model, double mu, double alpha, double eta, int order);
 
 /// The interface a glass or glass_eavg spec asks for.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "bake_support.h"
 #include "brdfbake/tables/bake.h"
@@ -52,33 +53,42 @@ TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
   }
 }
 
-TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtProductionOnATable) {
+TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtFineAndProductionOnATable) {
   // bench/glass_bench.cpp's table: 12 x 12 x 4 texel centres, perceptual roughness, IOR 1 ... 3.
+  // fine states 9.5x its max true error there, production 5.5x (below fine, refraction's capped
+  // estimate is 30 - 1100x: kinds/glass.cpp).
   Job s = test::node_spec("glass", {12, 12, 4});
-  s.grid = Grid::texel_center, s.roughness = Mapping::squared, s.quadrature_level = Level::production;
+  s.grid = Grid::texel_center, s.roughness = Mapping::squared;
   s.ior = ior_axis(4, Grid::texel_center, Mapping::linear, 1.0, 3.0);
-  const Table t = bake(s);
-  double true_error = 0, estimate = 0;
-  for (int z = 0; z < 4; ++z) {
-    for (int y = 0; y < 12; ++y) {
-      for (int x = 0; x < 12; ++x) {
-        const Estimate<2> ref = reference(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y),
-                                          glass_eta(s, t.axes[2].parameter_at(z)));
-        for (int c = 0; c < 2; ++c) {
-          const double e = std::abs(t.at(x, y, z, c) - ref.value[c]);
-          // Refraction's true error at production (~1e-12) is of the size of the reference's own
-          // (its null-rule estimate at 20 nodes), which therefore counts, and so does 1e-12, the
-          // most the reference's reflection at alpha = 0.0017 moves between 14 and 24 nodes per
-          // panel (2.2e-13 at NoV 0.96, where production's estimate is 7e-14).
-          const double slack = ref.error[c] + 1e-12;
-          EXPECT_LE(e, t.error[3 * (x + 12 * (y + 12 * z)) + c] + slack) << x << " " << y << " " << z << " part " << c;
-          true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * (x + 12 * (y + 12 * z)) + c]);
+  std::vector<Estimate<2>> ref;
+  for (const Level level : {Level::fine, Level::production}) {
+    s.quadrature_level = level;
+    const Table t = bake(s);
+    double true_error = 0, estimate = 0;
+    for (int z = 0; z < 4; ++z) {
+      for (int y = 0; y < 12; ++y) {
+        for (int x = 0; x < 12; ++x) {
+          const size_t texel = x + 12 * (y + 12 * z);
+          if (ref.size() == texel) {
+            ref.push_back(reference(glass_model(s), t.axes[0].parameter_at(x), t.axes[1].parameter_at(y),
+                                    glass_eta(s, t.axes[2].parameter_at(z))));
+          }
+          for (int c = 0; c < 2; ++c) {
+            const double e = std::abs(t.at(x, y, z, c) - ref[texel].value[c]);
+            // Refraction's true error (~1e-11) is of the size of the reference's own (its
+            // null-rule estimate at 20 nodes), which therefore counts, and so does 1e-12: at alpha =
+            // 0.0017 the reference's reflection moves by 1.7e-13 between 14 and 24 nodes per panel
+            // (NoV 0.96, where production errs by 2.2e-13 and states 7e-14).
+            const double slack = ref[texel].error[c] + 1e-12;
+            EXPECT_LE(e, t.error[3 * texel + c] + slack) << name(level) << " " << x << " " << y << " " << z << " part " << c;
+            true_error = std::max(true_error, e), estimate = std::max(estimate, t.error[3 * texel + c]);
+          }
         }
       }
     }
+    EXPECT_GT(true_error, 1e-10) << name(level);  // measurable
+    EXPECT_LE(estimate, 10 * true_error) << name(level) << ": true " << true_error;
   }
-  EXPECT_GT(true_error, 1e-10);  // measurable
-  EXPECT_LE(estimate, 10 * true_error) << "true " << true_error;
 }
 
 TEST(GlassEavg, EstimatesBoundTheirErrorAgainstTheProductionLevel) {

@@ -15,7 +15,8 @@
 // Orders and error estimates. Refraction, integrated anew for every eta (~80% of a bake), converges
 // ~100x faster than reflection at the same order, and reflection's psi integrals serve every eta
 // of a column (~7% of a bake): each level integrates reflection at two nodes per panel more than
-// refraction (one at production), so that the two parts' errors are of one size (GlassRule).
+// refraction (three at medium, one at production), so that the two parts' errors are of one size
+// (GlassRule).
 // Refraction's estimate is the sum over panels (in psi per outer node, then in c) of the decay of
 // each panel's last four Legendre coefficients, from null rules on the value's own nodes
 // (glass_null_rules.h; Berntsen & Espelid 1991), carried to the rule's degree. These overstate a
@@ -33,10 +34,11 @@
 // tests/tables/glass_estimate_test.cpp), every value of every level is bounded but 4 at
 // production and finest (reflection at alpha = 0.0017, NoV = 0.96: errors of 4e-14 - 6e-13, 3x
 // their estimates, below the tests' floor of 1e-12); the max estimate is 2.6x the max true error
-// at finest, 5.5x at production, 9.5x at fine, 29x at medium, 490x at coarse and 1100x at draft,
+// at finest, 5.5x at production, 9.5x at fine, 50x at medium, 490x at coarse and 1100x at draft,
 // where refraction's estimate, capped by the difference to 5 and 4 (4 and 3) nodes, is still ~500x
-// its error. On the default 16^3 table (method = "auto" at 1e-7) medium states 7.8e-8 where its
-// true error is ~2e-9, and is auto's level.
+// its error. On the default 16^3 table (method = "auto" at 1e-7) medium states 4.7e-8 where its
+// true error is ~1.5e-9, and is auto's level (5.2e-8 on a 64 x 64 x 4 table: reflection at 9
+// nodes per panel stated 9.7e-8 there, too close to 1e-7 for larger tables).
 #include "kinds/glass.h"
 
 #include <algorithm>
@@ -82,7 +84,7 @@ struct GlassRule {
 };
 
 /// The ladder, draft ... finest; glass_albedo_at_order's rule at `order` is {order, order, inf}.
-constexpr PerLevel<GlassRule> glass_rules{{5, 7, 3e-7}, {6, 8, 1e-7}, {7, 9, 3e-8}, {8, 10, 1e-8}, {10, 11, 1e-9}, {14, 16, 1e-10}};
+constexpr PerLevel<GlassRule> glass_rules{{5, 7, 3e-7}, {6, 8, 1e-7}, {7, 10, 3e-8}, {8, 10, 1e-8}, {10, 11, 1e-9}, {14, 16, 1e-10}};
 const GlassRule& rule_at(Level level) { return glass_rules[level]; }
 
 /// Everything one texel's integrand needs.
@@ -871,10 +873,10 @@ constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckm
 /// Beta form) and the 16^2 glass_eavg table, rounded up. auto starts at the cheapest level that
 /// meets the tolerance on them, so that it does not bake cheaper rungs only to discard them.
 /// Re-measured when reflection's order rose above refraction's and refraction's null rules were
-/// capped (glass: 7.54e-5, 1.49e-6, 7.79e-8, 2.99e-8, 8.2e-9, 2.61e-10; glass_eavg: 7e-5, 1.24e-6,
+/// capped (glass: 7.54e-5, 1.49e-6, 4.7e-8, 2.99e-8, 8.2e-9, 2.61e-10; glass_eavg: 7e-5, 1.24e-6,
 /// 3.04e-8, 6.04e-9, 1.5e-10). glass' finest measured 2.6e-10; 8.1e-10 (an earlier rule's) is
 /// kept as the tolerance floor. glass_eavg's finest is an earlier rule's, not re-measured.
-constexpr PerLevel<double> glass_expected_error{7.6e-5, 1.5e-6, 7.8e-8, 3e-8, 8.2e-9, 8.1e-10};
+constexpr PerLevel<double> glass_expected_error{7.6e-5, 1.5e-6, 4.7e-8, 3e-8, 8.2e-9, 8.1e-10};
 constexpr PerLevel<double> glass_eavg_expected_error{7e-5, 1.3e-6, 3.1e-8, 6.1e-9, 1.5e-10, 1e-11};
 
 }  // namespace

@@ -56,7 +56,7 @@ TEST(GlassEstimate, BoundsTheTrueErrorAtEveryLevel) {
 TEST(GlassEstimate, WithinTenTimesTheTrueErrorAtFineAndProductionOnATable) {
   // bench/glass_bench.cpp's table: 12 x 12 x 4 texel centres, perceptual roughness, IOR 1 ... 3.
   // fine states 9.5x its max true error there, production 5.5x (below fine, refraction's capped
-  // estimate is 30 - 1100x: kinds/glass.cpp).
+  // estimate is 50 - 1100x: kinds/glass.cpp).
   Job s = test::node_spec("glass", {12, 12, 4});
   s.grid = Grid::texel_center, s.roughness = Mapping::squared;
   s.ior = ior_axis(4, Grid::texel_center, Mapping::linear, 1.0, 3.0);

@@ -295,28 +295,65 @@ double weight(SheenVisibility vis, const ViewTerms& v, const LightNode& l) {
   return vis == SheenVisibility::gltf_fit ? std::min(w, l.mu) : w;  // glTF-Sample-Viewer clamps V to 1
 }
 
+/// The root of f in [l, r], f(l) and f(r) of opposite signs, bisected to rounding.
+template <class F>
+double bisected_root(const F& f, double l, double r) {
+  const bool below = f(l) < 0;
+  while (r - l > 4 * 0x1p-53 * r) {
+    const double m = (l + r) / 2;
+    ((f(m) < 0) == below ? l : r) = m;
+  }
+  return (l + r) / 2;
+}
+
+/// Where f, sampled at x[0..2] with x[1] its largest (or smallest) sample, peaks in [x[0], x[2]]:
+/// golden-section search to rounding (f unimodal there).
+template <class F>
+double extremum(const F& f, double a, double b, bool maximum) {
+  constexpr double g = 0.38196601125010515;  // (3 - sqrt(5)) / 2
+  auto better = [&](double x, double y) { return maximum ? f(x) > f(y) : f(x) < f(y); };
+  while (b - a > 4 * 0x1p-53 * b) {
+    const double x1 = a + g * (b - a), x2 = b - g * (b - a);
+    (better(x1, x2) ? b : a) = better(x1, x2) ? x2 : x1;
+  }
+  return (a + b) / 2;
+}
+
 /// Where glTF's clamped V reaches 1 in n.l for a view: the roots of 4 mu mu_l (1 + L(v) + L(l))
 /// = 1, where W = min(G2 / (4 mu), mu_l) has its kink; ascending. Each panel of the row is
-/// scanned at 8 steps for a sign change, and the root bisected to rounding.
+/// sampled at 8 steps (the one at 0 also at 2^-40, 2^-39, ...), a root bisected to rounding
+/// between samples of opposite signs, and a pair of them looked for at every sample that is
+/// nearer 0 than both neighbours (the extremum between them found by golden section). The fit's
+/// finite Lambda(0) makes 4 n.l mu (1 + L(l)) rise and fall as n.l grows, and at some views it
+/// touches 1 from below between two samples: at mu = 0.28, r = 0.71 it exceeds 1 by 1e-3 for
+/// n.l in ~ (7e-5, 8.5e-5), both kinks within one step of the panel [0, 2^-11]. Unsplit, the
+/// levels disagreed at random by ~ 1e-11 in that panel, and production and finest erred by
+/// 8.6e-12 and 6.5e-12 (tanh-sinh), 5 and 3 times their estimates.
 std::vector<double> clamp_kinks(const Row& row, const ViewTerms& v) {
   auto f = [&](double x) { return 4 * x * (v.mu * (1 + charlie::Lambda_fit(x, row.r)) + v.mu_lambda) - 1; };
-  std::vector<double> roots;
+  constexpr int steps = 8;
+  std::vector<double> x, roots;
   for (const Panel& p : row.panels) {
-    constexpr int steps = 8;
-    double x0 = p.a, f0 = f(x0);
-    for (int i = 1; i <= steps; ++i) {
-      const double x1 = i == steps ? p.b : p.a + (p.b - p.a) * i / steps, f1 = f(x1);
-      if ((f0 < 0) != (f1 < 0)) {
-        double l = x0, r = x1;
-        while (r - l > 4 * 0x1p-53 * r) {
-          const double m = (l + r) / 2;
-          ((f(m) < 0) == (f0 < 0) ? l : r) = m;
-        }
-        roots.push_back((l + r) / 2);
-      }
-      x0 = x1, f0 = f1;
-    }
+    for (int e = -40; p.a == 0 && std::ldexp(1.0, e) < p.b / steps; ++e) x.push_back(std::ldexp(1.0, e));
+    for (int i = 0; i < steps; ++i) x.push_back(p.a + (p.b - p.a) * i / steps);
   }
+  x.push_back(1);
+  std::sort(x.begin(), x.end());
+  std::vector<double> fx(x.size());
+  for (size_t i = 0; i < x.size(); ++i) fx[i] = f(x[i]);
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if ((fx[i] < 0) != (fx[i + 1] < 0)) roots.push_back(bisected_root(f, x[i], x[i + 1]));
+    if (i == 0) continue;
+    // x[i] nearer 0 than both neighbours, all three of one sign: a pair of roots may lie beside it
+    const bool negative = fx[i] < 0;
+    if ((fx[i - 1] < 0) != negative || (fx[i + 1] < 0) != negative) continue;
+    if (negative ? !(fx[i] > fx[i - 1] && fx[i] >= fx[i + 1]) : !(fx[i] < fx[i - 1] && fx[i] <= fx[i + 1])) continue;
+    const double peak = extremum(f, x[i - 1], x[i + 1], negative);
+    if ((f(peak) < 0) == negative) continue;
+    for (const double root : {bisected_root(f, x[i - 1], peak), bisected_root(f, peak, x[i + 1])}) roots.push_back(root);
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
   return roots;
 }
 

@@ -44,13 +44,15 @@ inline double visibility_weight(SheenVisibility vis, double mu, double mu_l, dou
 }
 
 /// The n.l in (0, 1) where the viewer's unclamped V crosses 1, the kinks of its clamped integrand
-/// (breakpoints of the reference's rule): scanned at 2^-40, 2^-39, ... 2^-12 (the fit's finite
-/// Lambda(0) puts one near n.l ~ 1e-8) and then in 4096 equal steps, and bisected.
+/// (breakpoints of the reference's rule): scanned from 2^-40 to 1 in steps of 2^(1/256) (the fit's
+/// finite Lambda(0) puts one near n.l ~ 1e-8, and at some views a pair 20% apart, near n.l ~
+/// 8e-5 at mu = 0.28, r = 0.71) and in 4096 equal steps, and bisected.
 inline std::vector<double> viewer_clamp_edges(double mu, double r) {
   auto excess = [&](double x) { return (1 + charlie::Lambda_fit(mu, r) + charlie::Lambda_fit(x, r)) * 4 * mu * x - 1; };
   std::vector<double> scan;
-  for (int e = -40; e < -12; ++e) scan.push_back(std::ldexp(1.0, e));
+  for (int i = 0; i < 40 * 256; ++i) scan.push_back(std::exp2(-40 + i / 256.0));
   for (int i = 1; i <= 4096; ++i) scan.push_back(i / 4096.0);
+  std::sort(scan.begin(), scan.end());
   std::vector<double> edges;
   for (size_t i = 0; i + 1 < scan.size(); ++i) {
     double a = scan[i], b = scan[i + 1];

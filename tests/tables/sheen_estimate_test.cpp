@@ -77,5 +77,25 @@ TEST(SheenEstimate, HalfVectorBoundsTheTrueErrorAtEveryTexelAndLevel) {
   }
 }
 
+// At mu = 0.28, r = 0.71 (texel (4, 13) of a 16 x 16 glTF table) the fit's 4 n.l mu (1 + L(l))
+// exceeds 1 only for n.l in ~ (7e-5, 8.5e-5): two kinks of the clamped V within one scan step.
+// Unsplit, production erred by 8.6e-12, five times its estimate, and finest by 6.5e-12.
+TEST(SheenEstimate, SplitsAPairOfClampKinksBetweenScanSteps) {
+  Job s = test::node_spec("sheen", {16, 16});
+  s.distribution = Distribution::charlie;
+  s.visibility = SheenVisibility::gltf_fit;
+  s.grid = Grid::texel_center;
+  s.roughness = Mapping::squared;
+  for (const Level level : {Level::production, Level::finest}) {
+    s.quadrature_level = level;
+    const Table t = bake(s);
+    ASSERT_DOUBLE_EQ(t.axes[0].parameter_at(4), 0.28125);
+    ASSERT_DOUBLE_EQ(t.axes[1].parameter_at(13), 0.7119140625);
+    const double err = std::abs(t.at(4, 13, 0) - test::reference_E(s.visibility, 0.28125, 0.7119140625));
+    EXPECT_LE(err, t.error[t.index(4, 13, 0, 0)]) << name(level);
+    EXPECT_LT(err, 1e-13) << name(level);
+  }
+}
+
 }  // namespace
 }  // namespace brdfbake

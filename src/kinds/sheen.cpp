@@ -608,14 +608,15 @@ extern const KindInfo sheen_kind{
     // gltf_fit and ashikhmin, at each level (bench/sheen_g1_bench.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
-    // Measured with the three orders' half_rate_error (issue 15; every texel bounded at every
-    // level against the finest level): max true error 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13
-    // (gltf_fit) and, before ashikhmin moved to the half vector, 2.2e-7, 4.2e-10, 4.2e-10, 1.4e-11,
-    // 4.5e-13 (ashikhmin). Over the half vector, 32 x 32 against tanh-sinh, every texel bounded:
-    // max true 5.5e-9, 1.8e-12, 1.8e-12, 1.4e-13, 2.8e-14, 5.3e-14, max estimate 4.4e-6, 5.5e-9,
-    // 5.5e-9, 7.4e-11, 8.9e-13, 9.4e-13; below the ladder but at finest, where its 2^-43 relative
-    // floor at E ~ 30 (grazing view, r ~ 1e-4) reaches 3.3e-12 on the 64 x 64 table.
-    .expected_error = {6.2e-5, 2.4e-7, 2.4e-7, 1.9e-9, 5.3e-11, 3.9e-13},
+    // Re-measured in issue 15's fourth round (every texel bounded at every level against the
+    // finest level): max estimate 1.67e-5, 3.51e-8, 3.51e-8, 1.08e-9, 1.92e-11, 1.33e-13 for
+    // gltf_fit (true 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13), 5.56e-6, 1.16e-8, 1.16e-8,
+    // 1.17e-10, 1.01e-11, 1.76e-11 for ashikhmin over the half vector. The entries before it
+    // (2.4e-7 at coarse, from the light-space Ashikhmin rule) made auto skip coarse at the
+    // default tolerance 1e-7 and bake fine, 1.4x the time. At finest the half vector's 2^-43
+    // relative floor at E ~ 30 (grazing view, r ~ 1e-4) is above the entry: 1.8e-11 here,
+    // 3.3e-12 on the 64 x 64 table; gltf_fit's finest is below it.
+    .expected_error = {1.7e-5, 3.6e-8, 3.6e-8, 1.1e-9, 2.0e-11, 3.9e-13},
 };
 
 }  // namespace brdfbake

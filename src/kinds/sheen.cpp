@@ -34,6 +34,17 @@
 // estimate fell below the true error). Before issue 15 the estimate was the difference to the
 // second order alone, the lower order's error: 60-8000x the value's. mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
 // branch-free with fixed_math's exp and log1p, so it vectorises.
+// Null rules on the value's own nodes (Berntsen & Espelid 1991, kinds/glass_null_rules.h), per
+// mu_l panel and per phi panel, were measured in issue 15's fourth round and left: on the 16 x 16
+// table against tanh-sinh the max estimate was 20-20000 times the max true error (2.3e3 at
+// draft, 2e4 at coarse, 1.7e3 at fine), and texels were unbounded by up to 5.8x (draft) and 34x
+// (fine). At r ~ 1e-3, D falls by e^-80 across a panel whose last Legendre coefficients are still
+// on their plateau: the panel states them (4.5e-7 where the value erred by 3e-11). At r = 0.94
+// (k = 1.07), degrees n - 4 ... n - 1 of sin^k are those of its smooth part, the weak cone only
+// dominating beyond: their decay extrapolated to 1e-16 per panel where the 10-node phi rule
+// erred by 1e-12 of each panel's value. Nor did the three orders' full contraction rate
+// (geometric_error) hold in the rows without a cone, on panels without a kink: 55 texels of the
+// 128 x 128 table were unbounded at coarse, by up to 8x.
 //
 // That is the rule for gltf_fit and smith. Ashikhmin's W is rational and analytic on [0, 1]
 // (its pole sits at n.l = -mu / (1 - mu)), so its E is integrated over the half vector instead

@@ -34,6 +34,17 @@
 // estimate fell below the true error). Before issue 15 the estimate was the difference to the
 // second order alone, the lower order's error: 60-8000x the value's. mu = 0 and r = 0 are closed forms. The phi sum runs in fixed blocks of nodes,
 // branch-free with fixed_math's exp and log1p, so it vectorises.
+// Null rules on the value's own nodes (Berntsen & Espelid 1991, kinds/glass_null_rules.h), per
+// mu_l panel and per phi panel, were measured in issue 15's fourth round and left: on the 16 x 16
+// table against tanh-sinh the max estimate was 20-20000 times the max true error (2.3e3 at
+// draft, 2e4 at coarse, 1.7e3 at fine), and texels were unbounded by up to 5.8x (draft) and 34x
+// (fine). At r ~ 1e-3, D falls by e^-80 across a panel whose last Legendre coefficients are still
+// on their plateau: the panel states them (4.5e-7 where the value erred by 3e-11). At r = 0.94
+// (k = 1.07), degrees n - 4 ... n - 1 of sin^k are those of its smooth part, the weak cone only
+// dominating beyond: their decay extrapolated to 1e-16 per panel where the 10-node phi rule
+// erred by 1e-12 of each panel's value. Nor did the three orders' full contraction rate
+// (geometric_error) hold in the rows without a cone, on panels without a kink: 55 texels of the
+// 128 x 128 table were unbounded at coarse, by up to 8x.
 //
 // That is the rule for gltf_fit and smith. Ashikhmin's W is rational and analytic on [0, 1]
 // (its pole sits at n.l = -mu / (1 - mu)), so its E is integrated over the half vector instead
@@ -295,28 +306,65 @@ double weight(SheenVisibility vis, const ViewTerms& v, const LightNode& l) {
   return vis == SheenVisibility::gltf_fit ? std::min(w, l.mu) : w;  // glTF-Sample-Viewer clamps V to 1
 }
 
+/// The root of f in [l, r], f(l) and f(r) of opposite signs, bisected to rounding.
+template <class F>
+double bisected_root(const F& f, double l, double r) {
+  const bool below = f(l) < 0;
+  while (r - l > 4 * 0x1p-53 * r) {
+    const double m = (l + r) / 2;
+    ((f(m) < 0) == below ? l : r) = m;
+  }
+  return (l + r) / 2;
+}
+
+/// Where f, sampled at x[0..2] with x[1] its largest (or smallest) sample, peaks in [x[0], x[2]]:
+/// golden-section search to rounding (f unimodal there).
+template <class F>
+double extremum(const F& f, double a, double b, bool maximum) {
+  constexpr double g = 0.38196601125010515;  // (3 - sqrt(5)) / 2
+  auto better = [&](double x, double y) { return maximum ? f(x) > f(y) : f(x) < f(y); };
+  while (b - a > 4 * 0x1p-53 * b) {
+    const double x1 = a + g * (b - a), x2 = b - g * (b - a);
+    (better(x1, x2) ? b : a) = better(x1, x2) ? x2 : x1;
+  }
+  return (a + b) / 2;
+}
+
 /// Where glTF's clamped V reaches 1 in n.l for a view: the roots of 4 mu mu_l (1 + L(v) + L(l))
 /// = 1, where W = min(G2 / (4 mu), mu_l) has its kink; ascending. Each panel of the row is
-/// scanned at 8 steps for a sign change, and the root bisected to rounding.
+/// sampled at 8 steps (the one at 0 also at 2^-40, 2^-39, ...), a root bisected to rounding
+/// between samples of opposite signs, and a pair of them looked for at every sample that is
+/// nearer 0 than both neighbours (the extremum between them found by golden section). The fit's
+/// finite Lambda(0) makes 4 n.l mu (1 + L(l)) rise and fall as n.l grows, and at some views it
+/// touches 1 from below between two samples: at mu = 0.28, r = 0.71 it exceeds 1 by 1e-3 for
+/// n.l in ~ (7e-5, 8.5e-5), both kinks within one step of the panel [0, 2^-11]. Unsplit, the
+/// levels disagreed at random by ~ 1e-11 in that panel, and production and finest erred by
+/// 8.6e-12 and 6.5e-12 (tanh-sinh), 5 and 3 times their estimates.
 std::vector<double> clamp_kinks(const Row& row, const ViewTerms& v) {
   auto f = [&](double x) { return 4 * x * (v.mu * (1 + charlie::Lambda_fit(x, row.r)) + v.mu_lambda) - 1; };
-  std::vector<double> roots;
+  constexpr int steps = 8;
+  std::vector<double> x, roots;
   for (const Panel& p : row.panels) {
-    constexpr int steps = 8;
-    double x0 = p.a, f0 = f(x0);
-    for (int i = 1; i <= steps; ++i) {
-      const double x1 = i == steps ? p.b : p.a + (p.b - p.a) * i / steps, f1 = f(x1);
-      if ((f0 < 0) != (f1 < 0)) {
-        double l = x0, r = x1;
-        while (r - l > 4 * 0x1p-53 * r) {
-          const double m = (l + r) / 2;
-          ((f(m) < 0) == (f0 < 0) ? l : r) = m;
-        }
-        roots.push_back((l + r) / 2);
-      }
-      x0 = x1, f0 = f1;
-    }
+    for (int e = -40; p.a == 0 && std::ldexp(1.0, e) < p.b / steps; ++e) x.push_back(std::ldexp(1.0, e));
+    for (int i = 0; i < steps; ++i) x.push_back(p.a + (p.b - p.a) * i / steps);
   }
+  x.push_back(1);
+  std::sort(x.begin(), x.end());
+  std::vector<double> fx(x.size());
+  for (size_t i = 0; i < x.size(); ++i) fx[i] = f(x[i]);
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    if ((fx[i] < 0) != (fx[i + 1] < 0)) roots.push_back(bisected_root(f, x[i], x[i + 1]));
+    if (i == 0) continue;
+    // x[i] nearer 0 than both neighbours, all three of one sign: a pair of roots may lie beside it
+    const bool negative = fx[i] < 0;
+    if ((fx[i - 1] < 0) != negative || (fx[i + 1] < 0) != negative) continue;
+    if (negative ? !(fx[i] > fx[i - 1] && fx[i] >= fx[i + 1]) : !(fx[i] < fx[i - 1] && fx[i] <= fx[i + 1])) continue;
+    const double peak = extremum(f, x[i - 1], x[i + 1], negative);
+    if ((f(peak) < 0) == negative) continue;
+    for (const double root : {bisected_root(f, x[i - 1], peak), bisected_root(f, peak, x[i + 1])}) roots.push_back(root);
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
   return roots;
 }
 
@@ -571,14 +619,15 @@ extern const KindInfo sheen_kind{
     // gltf_fit and ashikhmin, at each level (bench/sheen_g1_bench.cpp): its own ladder, not dfg's,
     // so that method = "auto" starts where sheen meets the tolerance and refuses what even
     // finest cannot reach.
-    // Measured with the three orders' half_rate_error (issue 15; every texel bounded at every
-    // level against the finest level): max true error 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13
-    // (gltf_fit) and, before ashikhmin moved to the half vector, 2.2e-7, 4.2e-10, 4.2e-10, 1.4e-11,
-    // 4.5e-13 (ashikhmin). Over the half vector, 32 x 32 against tanh-sinh, every texel bounded:
-    // max true 5.5e-9, 1.8e-12, 1.8e-12, 1.4e-13, 2.8e-14, 5.3e-14, max estimate 4.4e-6, 5.5e-9,
-    // 5.5e-9, 7.4e-11, 8.9e-13, 9.4e-13; below the ladder but at finest, where its 2^-43 relative
-    // floor at E ~ 30 (grazing view, r ~ 1e-4) reaches 3.3e-12 on the 64 x 64 table.
-    .expected_error = {6.2e-5, 2.4e-7, 2.4e-7, 1.9e-9, 5.3e-11, 3.9e-13},
+    // Re-measured in issue 15's fourth round (every texel bounded at every level against the
+    // finest level): max estimate 1.67e-5, 3.51e-8, 3.51e-8, 1.08e-9, 1.92e-11, 1.33e-13 for
+    // gltf_fit (true 3.5e-8, 1.5e-10, 1.5e-10, 5.2e-12, 1.7e-13), 5.56e-6, 1.16e-8, 1.16e-8,
+    // 1.17e-10, 1.01e-11, 1.76e-11 for ashikhmin over the half vector. The entries before it
+    // (2.4e-7 at coarse, from the light-space Ashikhmin rule) made auto skip coarse at the
+    // default tolerance 1e-7 and bake fine, 1.4x the time. At finest the half vector's 2^-43
+    // relative floor at E ~ 30 (grazing view, r ~ 1e-4) is above the entry: 1.8e-11 here,
+    // 3.3e-12 on the 64 x 64 table; gltf_fit's finest is below it.
+    .expected_error = {1.7e-5, 3.6e-8, 3.6e-8, 1.1e-9, 2.0e-11, 3.9e-13},
 };
 
 }  // namespace brdfbake

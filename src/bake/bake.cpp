@@ -75,8 +75,10 @@ void check_bounds(const Table& t, const Job& spec) {
   }
 }
 
-/// method = "auto": the cheapest quadrature level whose measured error (on the DFG table) meets
-/// the tolerance, then up the ladder until the table's own estimate does. The chart
+/// method = "auto": the cheapest quadrature level whose measured error (the kind's ladder) meets
+/// the tolerance, then up the ladder until the table's own estimate does, skipping the levels not
+/// expected to be more accurate than the one that fell short (sheen's medium is its coarse rule:
+/// baking it again would state the same estimate). The chart
 /// (`brdfbake chart`) measures the other methods too: none reaches 1e-3 as cheaply as the
 /// cheapest level, so the ladder is where the cheapest sufficient method lies.
 Table bake_automatic(const Job& spec, const ProgressFn& progress) {
@@ -85,7 +87,7 @@ Table bake_automatic(const Job& spec, const ProgressFn& progress) {
   size_t first = 0;
   while (first + 1 < level_count && expected[all_levels[first]] > tolerance) ++first;
   std::string tried;
-  for (size_t i = first;; ++i) {
+  for (size_t i = first;;) {
     const Level level = all_levels[i];
     Job s = spec;
     s.method = Method::quadrature;
@@ -100,6 +102,8 @@ Table bake_automatic(const Job& spec, const ProgressFn& progress) {
       if (!met) t.warnings.push_back("the error estimate " + format_number(t.max_error(), 3) + " exceeds the tolerance " + format_number(tolerance, 3));
       return t;
     }
+    do ++i;
+    while (i + 1 < level_count && expected[all_levels[i]] >= expected[level]);
   }
 }
 

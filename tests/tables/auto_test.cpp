@@ -56,6 +56,37 @@ TEST(Auto, LooserTolerancesPickCheaperLevels) {
   EXPECT_LE(bake(s).max_error(), 1e-5);
 }
 
+/// A kind whose every texel states `stated_error` at its level, recording the levels baked.
+std::vector<Level> levels_baked;
+constexpr PerLevel<double> stated_error{1e-3, 1e-6, 1e-6, 1e-8, 1e-10, 1e-12};
+Table bake_stating_the_ladder(const Job& job, const ProgressFn&) {
+  levels_baked.push_back(job.level());
+  Table t = make_table(job.name, "ladder", {job_mu_axis(job), job_roughness_axis(job, job.size[1])}, {{"E", "test"}});
+  for (double& e : t.error) e = stated_error[job.level()];
+  return t;
+}
+
+TEST(Auto, ClimbsPastALevelExpectedNoMoreAccurate) {
+  // The table states 4x its ladder entry at coarse (as a table larger than the ladder's measured
+  // ones may): medium, which the ladder says is coarse's rule, is skipped for fine.
+  KindInfo ladder = kind_named("dfg");
+  ladder.bake = bake_stating_the_ladder;
+  ladder.expected_error = {1e-3, 2.5e-7, 2.5e-7, 1e-8, 1e-10, 1e-12};
+  Job s = test::node_spec("dfg", {4, 4});
+  s.kind = &ladder;
+  s.method = Method::automatic;
+  s.tolerance = 5e-7;
+  levels_baked.clear();
+  const Table t = bake(s);
+  EXPECT_EQ(levels_baked, (std::vector<Level>{Level::coarse, Level::fine}));
+  EXPECT_EQ(t.method, "auto:fine");
+  // Distinct entries are climbed one by one.
+  ladder.expected_error = {1e-3, 2.5e-7, 2e-7, 1e-8, 1e-10, 1e-12};
+  levels_baked.clear();
+  bake(s);
+  EXPECT_EQ(levels_baked, (std::vector<Level>{Level::coarse, Level::medium, Level::fine}));
+}
+
 TEST(AutoSize, PicksTheSmallestSizeMeetingTheLookupTolerance) {
   Job s = test::node_spec("energy", {0, 0});
   s.grid = Grid::texel_center;

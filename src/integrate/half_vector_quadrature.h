@@ -56,6 +56,10 @@
 //     measured on the DFG and E tables (5.4 to 7; rho = 3 below 7 nodes), and for other widths
 //     scaled with the panel's Bernstein ellipse to the power 0.7 (W = 1.2: 4.13, below the 4.5
 //     measured there with 8 nodes).
+//     An integrand that is smooth but not analytic on some panels (Beckmann's Smith Lambda at
+//     l = n: kinds/reflection.h) has coefficients falling like exp(-c sqrt(k)), sub-geometrically;
+//     it states c (Integrand::null_sqrt_rate) and the model takes a_{2n} / a_{n-1} =
+//     exp(-c (sqrt(2n) - sqrt(n - 1))) (NullModel).
 //     They run at the check rule's phi nodes only (half the cost), |.| taken per phi node so
 //     that phi nodes do not cancel, weighted x2.
 //   - the channels share the nodes: each channel's estimate is the largest quadrature error of
@@ -64,7 +68,8 @@
 // Measured on the default tables at every level of the ladder (tests/tables/dfg_estimate_test.cpp;
 // eavg_estimate_test.cpp for E_avg over these E), every texel's estimate bounds its true error,
 // and the table's largest estimate is within 10x of its largest true error (DFG 128 x 128: 2.8
-// to 6.9; E 32 x 32: 3.0 to 6.9). The model holds at the ladder's orders (in double, n_s >= 7
+// to 6.9; E 32 x 32: 3.0 to 6.9; Beckmann with its Lambda, DFG 48 x 48 and E 32 x 32: 4.0 to
+// 8.7). The model holds at the ladder's orders (in double, n_s >= 7
 // on panels 0.9 wide with n_phi >= 12, or 8 on panels 1.2 wide with n_phi 11 and
 // n_phi_grazing_slope 0.6); at lower orders the check rule of M / 2 steps is not yet converging
 // at its asymptotic rate. Each texel sums its nodes in a fixed order into `lanes` partial sums,
@@ -219,6 +224,17 @@ class HalfVectorQuadrature {
   /// The rate the null rules in s assume (header, "The error estimate").
   double null_rho() const { return null_rho_; }
 
+  /// How a panel's null rules, which measure the Legendre coefficients a_{n-1} and a_{n-2} of
+  /// the integrand on it, become the error of its n-point Gauss-Legendre rule (set by a_{2n}):
+  /// factor * max(|a_{n-1}|, |a_{n-2}| / step) (header, "The error estimate").
+  struct NullModel {
+    double factor;
+    double step;
+  };
+  /// The model for an integrand's panels (their width panel_width / Profile::s_divisor).
+  template <class Integrand>
+  NullModel null_model() const;
+
   /// Profiles may ask for panels in s up to this many times narrower than panel_width.
   static constexpr int max_divisor = 2;
 
@@ -337,7 +353,7 @@ class HalfVectorQuadrature {
   /// A texel's value and error estimate from its partial sums.
   template <class Real, int N, int L>
   Estimate<N> texel_estimate(const half_vector_detail::BlockSums<N, L>& acc, double skipped,
-                             double theta_ratio) const;
+                             double theta_ratio, const NullModel& null) const;
   /// integrate_column with the integrand evaluated in Real.
   template <class Real, class Integrand, int N>
   void integrate_rows(double mu, std::span<const double> alphas, const Integrand& integrand,
@@ -407,6 +423,14 @@ constexpr ThetaRate theta_rate() {
   if constexpr (requires { Integrand::capped_rate; }) r.capped = Integrand::capped_rate;
   if constexpr (requires { Integrand::grazing_rate_slope; }) r.grazing_slope = Integrand::grazing_rate_slope;
   return r;
+}
+
+/// The rate c of an integrand whose Legendre coefficients on a panel fall like exp(-c sqrt(k)),
+/// as it states it (Integrand::null_sqrt_rate), or 0: they fall geometrically.
+template <class Integrand>
+constexpr double null_sqrt_rate() {
+  if constexpr (requires { Integrand::null_sqrt_rate; }) return Integrand::null_sqrt_rate;
+  return 0;
 }
 
 /// The per-texel functor of an integrand in the arithmetic Real.
@@ -585,7 +609,26 @@ void HalfVectorQuadrature::integrate_rows(double mu, std::span<const double> alp
       if (p.half == 0) add_null_rules(null, acc[j]);
     }
   }
-  for (int j = 0; j < rows; ++j) out[j] = texel_estimate<Real>(acc[j], skipped[j], theta_ratio);
+  const NullModel null = null_model<Integrand>();
+  for (int j = 0; j < rows; ++j) out[j] = texel_estimate<Real>(acc[j], skipped[j], theta_ratio, null);
+}
+
+template <class Integrand>
+HalfVectorQuadrature::NullModel HalfVectorQuadrature::null_model() const {
+  constexpr double c = half_vector_detail::null_sqrt_rate<Integrand>();
+  if constexpr (c > 0) {
+    // Coefficients falling like exp(-c' sqrt(k)): a_{2n} / a_{n-1} = exp(-c' (sqrt(2n) -
+    // sqrt(n - 1))) and a_{2n} / a_{n-2} that over exp(c' (sqrt(n - 1) - sqrt(n - 2))), with c'
+    // the integrand's rate on panels 0.45 wide scaled to this width's (W / 0.45)^-0.3 (measured:
+    // wider panels converge more slowly).
+    const double W = order_.panel_width / Integrand::Profile::s_divisor;
+    const double rate = c * std::pow(W / 0.45, -0.3);
+    const double n = order_.n_s;
+    return {std::exp(-rate * (std::sqrt(2 * n) - std::sqrt(n - 1))),
+            std::exp(rate * (std::sqrt(n - 1) - std::sqrt(n - 2)))};
+  } else {
+    return {null_factor_, null_rho_};  // geometric: rho^-(n + 1) and rho
+  }
 }
 
 template <int N, int L>
@@ -600,7 +643,8 @@ void HalfVectorQuadrature::add_null_rules(const half_vector_detail::NullSums<N, 
 
 template <class Real, int N, int L>
 Estimate<N> HalfVectorQuadrature::texel_estimate(const half_vector_detail::BlockSums<N, L>& acc,
-                                                 double skipped, double theta_ratio) const {
+                                                 double skipped, double theta_ratio,
+                                                 const NullModel& null) const {
   using half_vector_detail::lane_sum;
   // The value and the check rule's: where the rules nest (mu > 0), the check rule is the even
   // nodes at twice the weight, the value all of them; at mu = 0 they are apart. The null rules
@@ -621,7 +665,7 @@ Estimate<N> HalfVectorQuadrature::texel_estimate(const half_vector_detail::Block
   for (int c = 0; c < N; ++c) {
     const double difference = std::abs(value[c] - check[c]);
     const double theta = nested ? difference * theta_ratio : difference;
-    const double s = null_factor_ * std::max(null1[c], null2[c] / null_rho_);
+    const double s = null.factor * std::max(null1[c], null2[c] / null.step);
     quadrature = std::max(quadrature, theta + s);
     largest = std::max(largest, std::abs(value[c]));
   }

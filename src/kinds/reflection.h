@@ -168,6 +168,19 @@ struct Integrand {
   /// (unmeasured).
   static constexpr double grazing_rate_slope = ggx_height_correlated ? (std::is_same_v<Weights, Albedo> ? 0.15 : 0.07) : 0.0;
 
+  /// Beckmann's Smith Lambda(n.l) holds exp(-c^2), c^2 = n.l^2 / (alpha^2 (1 - n.l^2)): smooth
+  /// but not analytic at l = n, which lies in the integration domain (at h halfway between v
+  /// and n). The panels in s near it converge sub-geometrically, their Legendre coefficients
+  /// falling like exp(-c sqrt(k)) as for exp(-1 / x) at a point (Boyd 2001, "Chebyshev and
+  /// Fourier Spectral Methods", ch. 2: subgeometric convergence), not like rho^-k: the null rules' model of the
+  /// quadrature takes that rate, measured as c = 7.0 on panels 0.45 wide (the Beckmann DFG and E
+  /// tables at every level, tests/tables/dfg_estimate_test.cpp: 7.3 to 7.9 where the tightest
+  /// texel's estimate meets its true error; with rho = 5, as for GGX, estimates fell short by up
+  /// to 50x). Schlick-Smith's G1 is analytic there: geometric, as for GGX.
+  static constexpr bool beckmann_lambda =
+      std::is_same_v<MaskingForm, BeckmannHeightCorrelated<>> || std::is_same_v<MaskingForm, BeckmannSeparable<>>;
+  static constexpr double null_sqrt_rate = beckmann_lambda ? 7.0 : 0.0;
+
   /// One texel's integrand in the arithmetic Real: double, or float for the quadrature's float
   /// kernel.
   template <class Real = double>

@@ -40,14 +40,20 @@ TexelTable<N> integrate(const HalfVectorQuadrature& q, int size) {
 
 QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
 
+/// What `fine` and `finest` must reach on a table (their true errors).
+struct Limits {
+  double fine = 1e-9;     ///< the default tolerance's level: the cheapest rule measured below 1e-9
+  double finest = 1e-14;  ///< the reference is right to within the finest level's estimate
+};
+
 /// The largest estimate must be within `sharpness` of the largest true error.
 template <class Integrand>
-void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
+void expect_sharp_bounds(int size, const char* table, double fine_sharpness, Limits limits = {}) {
   constexpr int N = Integrand::channels;
   const TexelTable<N> ref = integrate<Integrand>(HalfVectorQuadrature(reference_order()), size);
   for (Level level : all_levels) {
     const TexelTable<N> t = integrate<Integrand>(half_vector_rule(level), size);
-    double largest_error = 0, largest_estimate = 0;
+    double largest_error = 0, largest_estimate = 0, tightest = HUGE_VAL;
     int unbounded = 0;
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < size; ++j) {
@@ -60,6 +66,7 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
           }
           largest_error = std::max(largest_error, truth);
           largest_estimate = std::max(largest_estimate, stated);
+          if (truth > 0) tightest = std::min(tightest, stated / truth);
         }
       }
     }
@@ -68,17 +75,12 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
     EXPECT_LE(largest_estimate, sharpness * largest_error)
         << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error "
         << largest_error;
-    if (level == Level::fine) {
-      // The default tolerance's level is the cheapest rule measured below 1e-9 on these tables.
-      EXPECT_LT(largest_error, 1e-9) << table;
-    }
-    if (level == Level::finest) {
-      // The reference is right to within the finest level's estimate.
-      EXPECT_LT(largest_error, 1e-14) << table;
-    }
-    std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f\n", table,
-                name(level).c_str(), largest_error, largest_estimate,
-                largest_estimate / largest_error);
+    if (level == Level::fine) EXPECT_LT(largest_error, limits.fine) << table;
+    if (level == Level::finest) EXPECT_LT(largest_error, limits.finest) << table;
+    std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f  unbounded %d  "
+                "tightest texel %.2f\n",
+                table, name(level).c_str(), largest_error, largest_estimate,
+                largest_estimate / largest_error, unbounded, tightest);
   }
 }
 
@@ -91,6 +93,33 @@ TEST(EmbeddedEstimate, BoundsEveryTexelOfTheAlbedoTable) {
   // (Integrand::capped_rate): at the rate of the DFG, E's estimate at `fine` was 12.9x its true
   // error.
   expect_sharp_bounds<Albedo>(32, "E 32^2", 10.0);
+}
+
+template <class Masking, class Weights>
+using Beckmann = reflection::Integrand<reflection::BeckmannDensity, Masking, Weights>;
+
+/// Beckmann's tables, whose Smith Lambda is not analytic at l = n (kinds/reflection.h:
+/// null_sqrt_rate): every texel bounded at every level, within 10x. Their `fine` errs by 3.6e-10
+/// and their `finest` by 4.6e-13 (its panels in s converge sub-geometrically), the measured
+/// figures these tables are held to. 48 x 48 for the DFG (the reference costs 7x the GGX one).
+template <class Masking, class Weights>
+using Beckmann = reflection::Integrand<reflection::BeckmannDensity, Masking, Weights>;
+
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheBeckmannTablesWithinTenfold) {
+  using reflection::BeckmannHeightCorrelated, reflection::BeckmannSeparable;
+  const Limits beckmann{4e-10, 5e-13};
+  expect_sharp_bounds<Beckmann<BeckmannHeightCorrelated<>, reflection::ScaleBias>>(48, "beckmann dfg 48^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannHeightCorrelated<>, reflection::Albedo>>(32, "beckmann E 32^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::ScaleBias>>(48, "beckmann separable dfg 48^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::Albedo>>(32, "beckmann separable E 32^2", 10.0, beckmann);
+}
+
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheSeparableGgxTables) {
+  // Separable GGX's E keeps the DFG's capped rate (0.75, Integrand::capped_rate): 15.7x at fine,
+  // bounded everywhere.
+  using G = reflection::GgxDensity;
+  expect_sharp_bounds<reflection::Integrand<G, reflection::GgxSeparable<>, reflection::ScaleBias>>(48, "ggx separable dfg 48^2", 10.0);
+  expect_sharp_bounds<reflection::Integrand<G, reflection::GgxSeparable<>, reflection::Albedo>>(32, "ggx separable E 32^2", 16.0);
 }
 
 }  // namespace

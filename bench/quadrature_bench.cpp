@@ -27,6 +27,9 @@ namespace {
 using namespace brdfbake;
 using Dfg = reflection::Integrand<reflection::GgxDensity, reflection::GgxHeightCorrelated<>,
                                   reflection::ScaleBias>;
+/// Beckmann's, whose null rules model sub-geometric convergence (kinds/reflection.h).
+using BeckmannDfg = reflection::Integrand<reflection::BeckmannDensity,
+                                          reflection::BeckmannHeightCorrelated<>, reflection::ScaleBias>;
 using DfgTable = std::vector<std::vector<Estimate<2>>>;
 
 double mu_at(int i, int size) { return (i + 0.5) / size; }
@@ -38,22 +41,24 @@ std::vector<double> alphas(int size) {
 }
 
 // Cloned and flattened as the table code's integrate_column is.
+template <class Integrand>
 BRDFBAKE_FLATTENED_VECTOR_CLONES void column(
     const HalfVectorQuadrature& q, int i, const std::vector<double>& alphas, DfgTable& table) {
   const int size = static_cast<int>(table.size());
-  q.integrate_column(mu_at(i, size), alphas, Dfg{}, std::span(table[i]));
+  q.integrate_column(mu_at(i, size), alphas, Integrand{}, std::span(table[i]));
 }
 
+template <class Integrand = Dfg>
 void integrate_table(const HalfVectorQuadrature& q, const std::vector<double>& alphas,
                      DfgTable& table, int threads) {
   const int size = static_cast<int>(table.size());
   if (threads == 1) {
-    for (int i = 0; i < size; ++i) column(q, i, alphas, table);
+    for (int i = 0; i < size; ++i) column<Integrand>(q, i, alphas, table);
     return;
   }
   std::atomic<int> next{0};
   auto work = [&] {
-    for (int i; (i = next++) < size;) column(q, size - 1 - i, alphas, table);  // grazing last
+    for (int i; (i = next++) < size;) column<Integrand>(q, size - 1 - i, alphas, table);  // grazing last
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
@@ -61,9 +66,10 @@ void integrate_table(const HalfVectorQuadrature& q, const std::vector<double>& a
 }
 
 /// Counts the integrand evaluations of a table (lanes, padding included): what a node costs.
+template <class ProfileOf>
 struct CountingIntegrand {
   static constexpr int channels = 1;
-  using Profile = GgxProfile;
+  using Profile = ProfileOf;
   long* count;
   template <class Real = double>
   struct Row {
@@ -79,12 +85,13 @@ struct CountingIntegrand {
   }
 };
 
+template <class Profile>
 long evaluations(const HalfVectorQuadrature& q, const std::vector<double>& alphas) {
   const int size = static_cast<int>(alphas.size());
   long count = 0;
   std::vector<Estimate<1>> out(size);
   for (int i = 0; i < size; ++i) {
-    q.integrate_column(mu_at(i, size), alphas, CountingIntegrand{&count}, std::span(out));
+    q.integrate_column(mu_at(i, size), alphas, CountingIntegrand<Profile>{&count}, std::span(out));
   }
   return count;
 }
@@ -99,11 +106,12 @@ QuadratureOrder reference_order() {
   return o;
 }
 
-/// The reference table of a size, computed once per size.
+/// The reference table of a size, computed once per size and integrand.
+template <class Integrand>
 const DfgTable& reference(int size) {
   static std::map<int, DfgTable> tables;
   auto [it, inserted] = tables.try_emplace(size, size, std::vector<Estimate<2>>(size));
-  if (inserted) integrate_table(HalfVectorQuadrature(reference_order()), alphas(size), it->second, 2);
+  if (inserted) integrate_table<Integrand>(HalfVectorQuadrature(reference_order()), alphas(size), it->second, 2);
   return it->second;
 }
 
@@ -137,7 +145,8 @@ QuadratureOrder order_to_measure(Level l) {
   return o;
 }
 
-void dfg_table(benchmark::State& state) {
+template <class Integrand>
+void table_of(benchmark::State& state) {
   const Level l = all_levels[state.range(0)];
   const int threads = static_cast<int>(state.range(1));
   const int size = static_cast<int>(state.range(2));
@@ -146,11 +155,11 @@ void dfg_table(benchmark::State& state) {
   const std::vector<double> a = alphas(size);
   DfgTable table(size, std::vector<Estimate<2>>(size));
   for (auto _ : state) {
-    integrate_table(q, a, table, threads);
+    integrate_table<Integrand>(q, a, table, threads);
     benchmark::DoNotOptimize(table.data());
     benchmark::ClobberMemory();
   }
-  const double nodes = static_cast<double>(evaluations(q, a));
+  const double nodes = static_cast<double>(evaluations<typename Integrand::Profile>(q, a));
   state.counters["nodes_per_texel"] = nodes / (double(size) * size);
   // Seconds of wall time per texel and per node evaluation (on 2 threads, both threads' work).
   state.counters["time_per_texel"] =
@@ -159,13 +168,17 @@ void dfg_table(benchmark::State& state) {
   state.counters["time_per_node"] = benchmark::Counter(
       nodes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   if (size <= 128) {  // the reference of a larger table would cost minutes
-    const Accuracy acc = accuracy(table, reference(size));
+    const Accuracy acc = accuracy(table, reference<Integrand>(size));
     state.counters["max_estimate"] = acc.estimate;
     state.counters["max_true_error"] = acc.error;
     state.counters["estimate_over_error"] = acc.estimate / acc.error;
     state.counters["worst_texel_ratio"] = acc.worst_ratio;
   }
 }
+
+void dfg_table(benchmark::State& state) { table_of<Dfg>(state); }
+/// The Beckmann DFG table at each level on 1 thread: its own ladder (kinds/reflection.cpp).
+void beckmann_dfg_table(benchmark::State& state) { table_of<BeckmannDfg>(state); }
 
 void ladder(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) {
@@ -175,6 +188,10 @@ void ladder(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(dfg_table)->Apply(ladder);
+BENCHMARK(beckmann_dfg_table)->Apply([](benchmark::internal::Benchmark* b) {
+  for (int l = 0; l < static_cast<int>(level_count); ++l) b->Args({l, 1, 128});
+  b->ArgNames({"level", "threads", "size"})->Unit(benchmark::kMillisecond)->UseRealTime();
+});
 // The large table: per texel as fast as the 128 x 128 one at the same level.
 BENCHMARK(dfg_table)
     ->Args({static_cast<int>(production_level), 1, 1024})

@@ -161,7 +161,7 @@ void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards "
                                     "mu = 0 (up to " + std::to_string(level.most) +
                                         " nodes per panel, fewer towards 0; error from the panels' null rules), E by " +
-                                        reflection::method_description(spec.level())});
+                                        reflection::method_description(spec)});
 }
 
 /// E_avg by Monte Carlo in (mu, direction): mu = sqrt(u0) has pdf 2 mu, which cancels the weight.

@@ -234,8 +234,8 @@ void with_integrand(Distribution d, Masking m, Fn&& fn) {
 }
 
 
-/// The method as the file's self-description states it, for a quadrature level.
-std::string method_description(Level level);
+/// The method as the file's self-description states it, for the spec's quadrature level and model.
+std::string method_description(const Job& spec);
 
 /// The NDFs of the reflection kinds, GGX the default.
 inline constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};

@@ -81,12 +81,18 @@ void check_bounds(const Table& t, const Job& spec) {
 /// cheapest level, so the ladder is where the cheapest sufficient method lies.
 Table bake_automatic(const Job& spec, const ProgressFn& progress) {
   const double tolerance = spec.effective_tolerance();
-  const PerLevel<double>& expected = spec.kind->expected_error;
+  const PerLevel<double>* model = spec.kind->model_expected_error ? spec.kind->model_expected_error(spec) : nullptr;
+  const PerLevel<double>& expected = model ? *model : spec.kind->expected_error;
   size_t first = 0;
   while (first + 1 < level_count && expected[all_levels[first]] > tolerance) ++first;
   std::string tried;
+  Level missed = all_levels[first];
   for (size_t i = first;; ++i) {
     const Level level = all_levels[i];
+    // Climbing, only levels expected to do better than the one that missed (levels that share a
+    // rule, as Beckmann's do, would bake it again).
+    if (i > first && i + 1 < level_count && !(expected[level] < expected[missed])) continue;
+    missed = level;
     Job s = spec;
     s.method = Method::quadrature;
     s.quadrature_level = level;

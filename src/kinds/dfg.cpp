@@ -50,6 +50,7 @@ extern const KindInfo dfg_kind{
     .bake = bake,
     .model_attributes = model_attributes,
     .expected_error = dfg_expected_error(),
+    .model_expected_error = reflection::model_expected_error,
 };
 
 }  // namespace brdfbake

@@ -131,9 +131,11 @@ Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
 /// E_avg by the outer Gauss-Legendre rule in mu over the quadrature's E.
 void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   const Axis& roughness = t.axes[0];
-  const OuterOrders& level = outer_orders[spec.level()];
+  // The outer orders match the inner rule's level (Beckmann's differs: reflection::rule_level).
+  const Level inner = reflection::rule_level(spec);
+  const OuterOrders& level = outer_orders[inner];
   const OuterRule outer = outer_rule(level, roughness);
-  const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
+  const HalfVectorQuadrature& rule = half_vector_rule(inner);
   // E at every outer node for the rows that use it: an E table whose columns are those nodes.
   const int nodes = static_cast<int>(outer.mu.size());
   Table e = make_table("E", "energy", {Axis{"NoV", "mu", Mapping::linear, Grid::node, nodes}, roughness}, {albedo});

@@ -32,6 +32,7 @@ extern const KindInfo energy_kind{
     .bake = bake,
     .model_attributes = reflection::model_attributes,
     .expected_error = dfg_expected_error(),
+    .model_expected_error = reflection::model_expected_error,
 };
 
 }  // namespace brdfbake

@@ -3,9 +3,33 @@
 
 namespace brdfbake::reflection {
 
+Level rule_level(const Job& spec) {
+  if (spec.distribution != Distribution::beckmann) return spec.level();
+  switch (spec.level()) {
+    case Level::draft:
+    case Level::coarse: return Level::fine;
+    case Level::medium:
+    case Level::fine: return Level::medium;
+    default: return spec.level();
+  }
+}
+
+const PerLevel<double>& beckmann_expected_error() {
+  // Measured with height-correlated masking, the rules of fine, medium, production and finest:
+  // est 1.91e-9, 4.23e-10, 6.61e-11, 1.43e-12 (true errors 3.3e-10, 8.1e-11, 1.2e-11, 3.8e-13),
+  // stated 1.1x above; separable masking's run up to 1.3x higher (48 x 48), where auto climbs
+  // on the table's own estimate.
+  static const PerLevel<double> e{2.1e-9, 2.1e-9, 4.7e-10, 4.7e-10, 7.3e-11, 1.6e-12};
+  return e;
+}
+
+const PerLevel<double>* model_expected_error(const Job& spec) {
+  return spec.distribution == Distribution::beckmann ? &beckmann_expected_error() : nullptr;
+}
+
 std::string method_description(const Job& spec) {
   const Level level = spec.level();
-  const HalfVectorQuadrature& rule = half_vector_rule(level);
+  const HalfVectorQuadrature& rule = half_vector_rule(rule_level(spec));
   const QuadratureOrder& o = rule.order();
   std::string null_model;
   with_integrand<Albedo>(spec.distribution, spec.masking, [&](auto integrand) {
@@ -24,7 +48,8 @@ std::string method_description(const Job& spec) {
          std::to_string(o.n_s) + " nodes per panel " + format_number(o.panel_width, 3) + " wide and " + std::to_string(o.n_phi) +
          " steps per unit strip, error estimate from the same nodes = |value - the trapezoid rule "
          "of half the steps| x twice its modelled convergence ratio + the panels' null rules x " +
-         null_model + " + bounds for skipped layers + rounding (level " + name(level) + ")";
+         null_model + " + bounds for skipped layers + rounding (level " + name(level) +
+         (rule_level(spec) == level ? "" : ", the rule of level " + name(rule_level(spec))) + ")";
 }
 
 std::string monte_carlo_description(const McSettings& mc) {

@@ -234,6 +234,20 @@ void with_integrand(Distribution d, Masking m, Fn&& fn) {
 }
 
 
+/// The level of the half-vector rule (quadrature_levels()) a table bakes with at the spec's level.
+/// GGX: the same. Beckmann has no float kernel (BeckmannProfile::float_rows), so GGX's float
+/// rungs cost it more than `fine`'s wide-panel rule in double and err more (the 128 x 128 DFG
+/// table: draft 2180 nodes per texel, estimate 3.7e-9; fine 2080, 1.9e-9; medium 2980, 4.2e-10):
+/// its draft and coarse take fine's rule and its fine medium's, so that its ladder, like GGX's,
+/// falls in error as it rises in cost (beckmann_expected_error).
+Level rule_level(const Job& spec);
+
+/// The max estimate of each level's rule on the 128 x 128 Beckmann DFG table (rule_level; the
+/// method = "auto" ladder of its dfg and energy tables; bench/quadrature_bench.cpp).
+const PerLevel<double>& beckmann_expected_error();
+/// KindInfo::model_expected_error of dfg and energy: Beckmann's ladder, or none (GGX's).
+const PerLevel<double>* model_expected_error(const Job& spec);
+
 /// The method as the file's self-description states it, for the spec's quadrature level and model.
 std::string method_description(const Job& spec);
 
@@ -280,7 +294,7 @@ void fill_table_by_quadrature(Table& t, const Job& spec, const ProgressFn& progr
     const double alpha = t.axes[1].parameter_at(j);
     if (alpha > 0) alphas.push_back(alpha), rows.push_back(j);
   }
-  const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
+  const HalfVectorQuadrature& rule = half_vector_rule(rule_level(spec));
   with_integrand<Weights>(spec.distribution, spec.masking, [&](auto integrand) {
     parallel_items(
         t.width(),

@@ -75,8 +75,12 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness, Lim
     EXPECT_LE(largest_estimate, sharpness * largest_error)
         << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error "
         << largest_error;
-    if (level == Level::fine) EXPECT_LT(largest_error, limits.fine) << table;
-    if (level == Level::finest) EXPECT_LT(largest_error, limits.finest) << table;
+    if (level == Level::fine) {
+      EXPECT_LT(largest_error, limits.fine) << table;
+    }
+    if (level == Level::finest) {
+      EXPECT_LT(largest_error, limits.finest) << table;
+    }
     std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f  unbounded %d  "
                 "tightest texel %.2f\n",
                 table, name(level).c_str(), largest_error, largest_estimate,

@@ -7,6 +7,7 @@
 
 #include "../support/oracles.h"
 #include "bake_support.h"
+#include "kinds/reflection.h"
 #include "physics/fresnel.h"
 
 namespace brdfbake {
@@ -57,6 +58,30 @@ TEST(Dfg, ErrorEstimateBoundsTheTrueError) {
     if (j == 0) continue;
     EXPECT_LE(std::abs(t.at(i, j, 0) - o.value), t.error[(j * 11 + i) * 2] + o.est_error);
   }
+}
+
+// Beckmann's ladder (reflection::beckmann_expected_error): each level's rule is more accurate than
+// the one below (its draft and coarse take fine's rule, its fine medium's), the stated guide holds
+// a 32 x 32 table's max estimate, and method = auto at 1e-9 stops at medium, whose estimate meets
+// it (on GGX's ladder it tried fine, whose estimate, 1.9e-9, does not, and then production).
+TEST(Dfg, BeckmannLadderFallsInErrorAndAutoStopsWhereItsEstimateMeetsTheTolerance) {
+  Job spec = test::node_spec("dfg", {32, 32}, Masking::height_correlated, Distribution::beckmann);
+  spec.grid = Grid::texel_center;
+  spec.roughness = Mapping::squared;
+  double below = INFINITY;
+  for (Level level : all_levels) {
+    spec.quadrature_level = level;
+    const double estimate = bake(spec).max_error();
+    EXPECT_LE(estimate, reflection::beckmann_expected_error()[level]) << name(level);
+    EXPECT_LE(estimate, below) << name(level);
+    below = estimate;
+  }
+  spec.method = Method::automatic;
+  spec.quadrature_level.reset();
+  spec.tolerance = 1e-9;
+  const Table t = bake(spec);
+  EXPECT_EQ(t.method, "auto:medium");
+  EXPECT_LE(t.max_error(), 1e-9);
 }
 
 TEST(Dfg, DeltaLimitAtAlphaZero) {

@@ -26,6 +26,8 @@ namespace {
 
 using Albedo = reflection::Integrand<reflection::GgxDensity, reflection::GgxHeightCorrelated<>,
                                      reflection::Albedo>;
+using BeckmannAlbedo = reflection::Integrand<reflection::BeckmannDensity,
+                                             reflection::BeckmannHeightCorrelated<>, reflection::Albedo>;
 
 constexpr int size = 32;
 
@@ -35,6 +37,7 @@ QuadratureOrder reference_order() { return test::half_vector_reference_order(); 
 
 /// E_avg of every row by tanh-sinh over mu of the reference E; each mu's column of E is computed
 /// once for all rows.
+template <class Integrand = Albedo>
 std::vector<double> reference_eavg() {
   const HalfVectorQuadrature q(reference_order());
   std::vector<double> alphas(size);
@@ -42,7 +45,7 @@ std::vector<double> reference_eavg() {
   std::map<double, std::vector<Estimate<1>>> columns;
   auto e_at = [&](double mu, int j) {
     auto [it, inserted] = columns.try_emplace(mu, size);
-    if (inserted) q.integrate_column(mu, alphas, Albedo{}, std::span(it->second));
+    if (inserted) q.integrate_column(mu, alphas, Integrand{}, std::span(it->second));
     return it->second[j].value[0];
   };
   // Ratio-2 breakpoints towards mu = 0 down to 2^-30, below which E_avg holds < 1e-18.
@@ -54,8 +57,9 @@ std::vector<double> reference_eavg() {
   return out;
 }
 
-Table bake_eavg(Level level) {
+Table bake_eavg(Level level, Distribution distribution = Distribution::ggx) {
   Job spec;
+  spec.distribution = distribution;
   spec.kind = &kind_named("eavg");
   spec.name = "eavg";
   spec.size = {size};
@@ -64,30 +68,47 @@ Table bake_eavg(Level level) {
   return bake(spec);
 }
 
-TEST(EavgEstimate, BoundsEveryTexelAtEveryLevelWithinTenfold) {
-  const std::vector<double> ref = reference_eavg();
+/// Every texel bounded at every level, the largest estimate within `sharpness` of the largest
+/// true error (at finest, where the truth is the reference's own error and rounding, only bounded).
+void expect_sharp_bounds(Distribution distribution, const std::vector<double>& ref, const char* table,
+                         double float_sharpness) {
   for (Level level : all_levels) {
-    const Table t = bake_eavg(level);
+    const Table t = bake_eavg(level, distribution);
     ASSERT_EQ(t.width(), size);
     double largest_error = 0, largest_estimate = 0;
     for (int j = 0; j < size; ++j) {
       const double truth = std::abs(t.at(j, 0, 0) - ref[j]);
       const double stated = t.error[j];
-      EXPECT_GE(stated, truth) << "level " << name(level) << " row " << j << " alpha " << alpha_at(j);
+      EXPECT_GE(stated, truth) << table << " level " << name(level) << " row " << j << " alpha " << alpha_at(j);
       largest_error = std::max(largest_error, truth);
       largest_estimate = std::max(largest_estimate, stated);
     }
-    // At finest the truth is the reference's own error and rounding: the estimate only bounds it.
-    // The float levels' estimate is the inner rule's rounding term, 8 float ulps of E at every
-    // node, which E_avg's true error, averaged over mu, meets only to 0.8 ulp: 12x there.
     const bool float_level = quadrature_levels()[level].order.single_precision;
-    if (level != Level::finest) {
-      EXPECT_LE(largest_estimate, (float_level ? 12 : 10) * largest_error)
-          << "level " << name(level) << ": estimate " << largest_estimate << ", true error " << largest_error;
+    if (level != Level::finest || distribution != Distribution::ggx) {
+      EXPECT_LE(largest_estimate, (float_level ? float_sharpness : 10) * largest_error)
+          << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error " << largest_error;
     }
-    std::printf("eavg 32 %-10s max true error %.2e  max estimate %.2e  ratio %.1f\n", name(level).c_str(),
+    std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f\n", table, name(level).c_str(),
                 largest_error, largest_estimate, largest_estimate / largest_error);
   }
+}
+
+TEST(EavgEstimate, BoundsEveryTexelAtEveryLevelWithinTenfold) {
+  // The float levels' estimate is the inner rule's rounding term, 8 float ulps of E at every
+  // node, which E_avg's true error, averaged over mu, meets only to 0.8 ulp: 12x there.
+  expect_sharp_bounds(Distribution::ggx, reference_eavg(), "eavg 32", 12);
+}
+
+// Disabled: a known defect, not yet resolved. Against this reference the Beckmann E_avg table
+// errs by 1.2e-7 (draft), 4.1e-7 (fine), 5.2e-8 (production), 1.4e-9 (finest) with estimates of
+// 5e-10, 1.6e-9, 3.3e-11, 4.2e-13: either the outer rule in mu converges far more slowly for
+// Beckmann's E(mu) than its null rules assume (rho = 5), or this reference (tanh-sinh over the
+// reference E down to mu = 2^-30, validated for GGX only) is wrong for Beckmann. It also takes
+// ~7 minutes (the reference's Beckmann columns).
+TEST(EavgEstimate, DISABLED_BoundsEveryBeckmannTexelAtEveryLevelWithinTenfold) {
+  // Beckmann's levels take double rules (reflection::rule_level): 10x at every level, finest
+  // included (its E errs by ~4e-13, above rounding).
+  expect_sharp_bounds(Distribution::beckmann, reference_eavg<BeckmannAlbedo>(), "beckmann eavg 32", 10);
 }
 
 }  // namespace

@@ -50,6 +50,9 @@ struct KindInfo {
   /// The max error estimate its quadrature reaches at each level on its default tables: where
   /// method = "auto" starts climbing, and (at the finest) the smallest tolerance it accepts.
   PerLevel<double> expected_error;
+  /// The ladder of a job whose model has its own (Beckmann's reflection tables), or nullptr:
+  /// expected_error.
+  const PerLevel<double>* (*model_expected_error)(const Job& job) = nullptr;
   /// Its Monte Carlo integrand covers the back-facing normals too (g1's Lambda): the samplers of
   /// visible normals cannot serve it, and NDF sampling is the default.
   bool mc_needs_back_facing_normals = false;

@@ -138,6 +138,10 @@ struct BeckmannProfile {
   /// matters most).
   static constexpr int s_divisor = 2;
   static constexpr double phi_strip = pi / 6;
+  /// The null rules' geometric rate (for masking analytic at l = n, Schlick-Smith's) is GGX's
+  /// times this: at grazing view (mu ~ 0.01 to 0.03, alpha 0.6) the panels of `fine`'s rule
+  /// converge 1.33x short of it (measured on the 48 x 48 DFG table).
+  static constexpr double null_rho_scale = 0.93;
   /// Double only: Beckmann's Lambda, 1 - sqrt(pi) c e^{c^2} erfc(c), cancels in float (5 digits
   /// left at c = 8), and the exp per node takes most of float's speed away.
   static constexpr bool float_rows = false;
@@ -626,6 +630,9 @@ HalfVectorQuadrature::NullModel HalfVectorQuadrature::null_model() const {
     const double n = order_.n_s;
     return {std::exp(-rate * (std::sqrt(2 * n) - std::sqrt(n - 1))),
             std::exp(rate * (std::sqrt(n - 1) - std::sqrt(n - 2)))};
+  } else if constexpr (requires { Integrand::Profile::null_rho_scale; }) {
+    const double rho = null_rho_ * Integrand::Profile::null_rho_scale;
+    return {std::pow(rho, -(order_.n_s + 1)), rho};
   } else {
     return {null_factor_, null_rho_};  // geometric: rho^-(n + 1) and rho
   }

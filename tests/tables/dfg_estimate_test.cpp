@@ -9,6 +9,7 @@
 // is checked against the finest level's estimate).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -40,10 +41,24 @@ TexelTable<N> integrate(const HalfVectorQuadrature& q, int size) {
 
 QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
 
+/// Whether some level of Beckmann's tables bakes with the rule of `rule`.
+bool beckmann_bakes_with(Level rule) {
+  Job beckmann;
+  beckmann.distribution = Distribution::beckmann;
+  return std::any_of(all_levels.begin(), all_levels.end(), [&](Level level) {
+    beckmann.quadrature_level = level;
+    return reflection::rule_level(beckmann) == rule;
+  });
+}
+
 /// What `fine` and `finest` must reach on a table (their true errors).
 struct Limits {
   double fine = 1e-9;     ///< the default tolerance's level: the cheapest rule measured below 1e-9
   double finest = 1e-14;  ///< the reference is right to within the finest level's estimate
+  /// Only the rules Beckmann's tables bake with (reflection::rule_level), its own sharpness at
+  /// production.
+  bool beckmann_rules = false;
+  double production_sharpness = 10.0;
 };
 
 /// The largest estimate must be within `sharpness` of the largest true error.
@@ -52,6 +67,7 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness, Lim
   constexpr int N = Integrand::channels;
   const TexelTable<N> ref = integrate<Integrand>(HalfVectorQuadrature(reference_order()), size);
   for (Level level : all_levels) {
+    if (limits.beckmann_rules && !beckmann_bakes_with(level)) continue;
     const TexelTable<N> t = integrate<Integrand>(half_vector_rule(level), size);
     double largest_error = 0, largest_estimate = 0, tightest = HUGE_VAL;
     int unbounded = 0;
@@ -71,7 +87,9 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness, Lim
       }
     }
     EXPECT_EQ(unbounded, 0) << table << " level " << name(level);
-    const double sharpness = level == Level::fine ? fine_sharpness : 10.0;
+    const double sharpness = level == Level::fine         ? fine_sharpness
+                             : level == Level::production ? limits.production_sharpness
+                                                          : 10.0;
     EXPECT_LE(largest_estimate, sharpness * largest_error)
         << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error "
         << largest_error;
@@ -116,6 +134,15 @@ TEST(EmbeddedEstimate, BoundsEveryTexelOfTheBeckmannTablesWithinTenfold) {
   expect_sharp_bounds<Beckmann<BeckmannHeightCorrelated<>, reflection::Albedo>>(32, "beckmann E 32^2", 10.0, beckmann);
   expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::ScaleBias>>(48, "beckmann separable dfg 48^2", 10.0, beckmann);
   expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::Albedo>>(32, "beckmann separable E 32^2", 10.0, beckmann);
+}
+
+// Schlick-Smith masking over the Beckmann NDF: analytic at l = n, geometric rates
+// (BeckmannProfile::null_rho_scale), at the rules Beckmann's tables use. At production the
+// estimate is the bound on the ungraded G2 layers (layer_threshold), ~90x the true error.
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheBeckmannSchlickTables) {
+  Limits limits{1e-10, 1e-14, true, 100.0};
+  expect_sharp_bounds<Beckmann<reflection::SchlickK<>, reflection::ScaleBias>>(48, "beckmann schlick dfg 48^2", 10.0, limits);
+  expect_sharp_bounds<Beckmann<reflection::SchlickK<>, reflection::Albedo>>(32, "beckmann schlick E 32^2", 10.0, limits);
 }
 
 TEST(EmbeddedEstimate, BoundsEveryTexelOfTheSeparableGgxTables) {

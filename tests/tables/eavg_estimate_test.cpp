@@ -99,12 +99,15 @@ TEST(EavgEstimate, BoundsEveryTexelAtEveryLevelWithinTenfold) {
   expect_sharp_bounds(Distribution::ggx, reference_eavg(), "eavg 32", 12);
 }
 
-// Disabled: a known defect, not yet resolved. Against this reference the Beckmann E_avg table
-// errs by 1.2e-7 (draft), 4.1e-7 (fine), 5.2e-8 (production), 1.4e-9 (finest) with estimates of
-// 5e-10, 1.6e-9, 3.3e-11, 4.2e-13: either the outer rule in mu converges far more slowly for
-// Beckmann's E(mu) than its null rules assume (rho = 5), or this reference (tanh-sinh over the
-// reference E down to mu = 2^-30, validated for GGX only) is wrong for Beckmann. It also takes
-// ~7 minutes (the reference's Beckmann columns).
+// Disabled: a known defect, not yet fixed. Against this reference the Beckmann E_avg table errs
+// by 1.2e-7 (draft), 4.1e-7 (fine), 5.2e-8 (production), 1.4e-9 (finest) with estimates of 5e-10,
+// 1.6e-9, 3.3e-11, 4.2e-13. The reference is right: a third rule (Gauss-Legendre, 20 nodes on
+// each of 34 panels graded towards mu = 0, over the reference E) agrees with it to 1e-15 at
+// alpha 0.006 to 0.27 and gives the same 1.4e-9 gap from the finest bake at alpha 0.97. The
+// likely cause is the one of the half-vector rule's panels (kinds/reflection.h, null_sqrt_rate):
+// Beckmann's Lambda(mu) is not analytic at mu = 1, the end of the outer rule's top panel, so
+// E(mu) converges sub-geometrically there and the outer null rules' rho = 5 falls short. It also
+// takes ~7 minutes (the reference's Beckmann columns).
 TEST(EavgEstimate, DISABLED_BoundsEveryBeckmannTexelAtEveryLevelWithinTenfold) {
   // Beckmann's levels take double rules (reflection::rule_level): 10x at every level, finest
   // included (its E errs by ~4e-13, above rounding).

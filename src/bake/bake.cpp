@@ -75,15 +75,17 @@ void check_bounds(const Table& t, const Job& spec) {
   }
 }
 
-/// method = "auto": the cheapest quadrature level whose measured error (the kind's ladder) meets
-/// the tolerance, then up the ladder until the table's own estimate does, skipping the levels not
-/// expected to be more accurate than the one that fell short (sheen's medium is its coarse rule:
-/// baking it again would state the same estimate). The chart
-/// (`brdfbake chart`) measures the other methods too: none reaches 1e-3 as cheaply as the
-/// cheapest level, so the ladder is where the cheapest sufficient method lies.
+/// method = "auto": the cheapest quadrature level whose measured error (the kind's ladder, or the
+/// model's where it has its own: Beckmann reflection) meets the tolerance, then up the ladder until
+/// the table's own estimate does, skipping the levels not expected to be more accurate than the one
+/// that fell short (sheen's medium is its coarse rule, Beckmann's draft and coarse are fine's:
+/// baking one again would state the same estimate). The chart (`brdfbake chart`) measures the
+/// other methods too: none reaches 1e-3 as cheaply as the cheapest level, so the ladder is where
+/// the cheapest sufficient method lies.
 Table bake_automatic(const Job& spec, const ProgressFn& progress) {
   const double tolerance = spec.effective_tolerance();
-  const PerLevel<double>& expected = spec.kind->expected_error;
+  const PerLevel<double>* model = spec.kind->model_expected_error ? spec.kind->model_expected_error(spec) : nullptr;
+  const PerLevel<double>& expected = model ? *model : spec.kind->expected_error;
   size_t first = 0;
   while (first + 1 < level_count && expected[all_levels[first]] > tolerance) ++first;
   std::string tried;

@@ -131,9 +131,11 @@ Estimate<1> outer_sum(const OuterRule& r, const Table& e, int row) {
 /// E_avg by the outer Gauss-Legendre rule in mu over the quadrature's E.
 void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   const Axis& roughness = t.axes[0];
-  const OuterOrders& level = outer_orders[spec.level()];
+  // The outer orders match the inner rule's level (Beckmann's differs: reflection::rule_level).
+  const Level inner = reflection::rule_level(spec);
+  const OuterOrders& level = outer_orders[inner];
   const OuterRule outer = outer_rule(level, roughness);
-  const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
+  const HalfVectorQuadrature& rule = half_vector_rule(inner);
   // E at every outer node for the rows that use it: an E table whose columns are those nodes.
   const int nodes = static_cast<int>(outer.mu.size());
   Table e = make_table("E", "energy", {Axis{"NoV", "mu", Mapping::linear, Grid::node, nodes}, roughness}, {albedo});
@@ -161,7 +163,7 @@ void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards "
                                     "mu = 0 (up to " + std::to_string(level.most) +
                                         " nodes per panel, fewer towards 0; error from the panels' null rules), E by " +
-                                        reflection::method_description(spec.level())});
+                                        reflection::method_description(spec)});
 }
 
 /// E_avg by Monte Carlo in (mu, direction): mu = sqrt(u0) has pdf 2 mu, which cancels the weight.

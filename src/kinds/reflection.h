@@ -168,6 +168,19 @@ struct Integrand {
   /// (unmeasured).
   static constexpr double grazing_rate_slope = ggx_height_correlated ? (std::is_same_v<Weights, Albedo> ? 0.15 : 0.07) : 0.0;
 
+  /// Beckmann's Smith Lambda(n.l) holds exp(-c^2), c^2 = n.l^2 / (alpha^2 (1 - n.l^2)): smooth
+  /// but not analytic at l = n, which lies in the integration domain (at h halfway between v
+  /// and n). The panels in s near it converge sub-geometrically, their Legendre coefficients
+  /// falling like exp(-c sqrt(k)) as for exp(-1 / x) at a point (Boyd 2001, "Chebyshev and
+  /// Fourier Spectral Methods", ch. 2: subgeometric convergence), not like rho^-k: the null rules' model of the
+  /// quadrature takes that rate, measured as c = 7.0 on panels 0.45 wide (the Beckmann DFG and E
+  /// tables at every level, tests/tables/dfg_estimate_test.cpp: 7.3 to 7.9 where the tightest
+  /// texel's estimate meets its true error; with rho = 5, as for GGX, estimates fell short by up
+  /// to 50x). Schlick-Smith's G1 is analytic there: geometric, as for GGX.
+  static constexpr bool beckmann_lambda =
+      std::is_same_v<MaskingForm, BeckmannHeightCorrelated<>> || std::is_same_v<MaskingForm, BeckmannSeparable<>>;
+  static constexpr double null_sqrt_rate = beckmann_lambda ? 7.0 : 0.0;
+
   /// One texel's integrand in the arithmetic Real: double, or float for the quadrature's float
   /// kernel.
   template <class Real = double>
@@ -221,8 +234,22 @@ void with_integrand(Distribution d, Masking m, Fn&& fn) {
 }
 
 
-/// The method as the file's self-description states it, for a quadrature level.
-std::string method_description(Level level);
+/// The level of the half-vector rule (quadrature_levels()) a table bakes with at the spec's level.
+/// GGX: the same. Beckmann has no float kernel (BeckmannProfile::float_rows), so GGX's float
+/// rungs cost it more than `fine`'s wide-panel rule in double and err more (the 128 x 128 DFG
+/// table: draft 2180 nodes per texel, estimate 3.7e-9; fine 2080, 1.9e-9; medium 2980, 4.2e-10):
+/// its draft and coarse take fine's rule and its fine medium's, so that its ladder, like GGX's,
+/// falls in error as it rises in cost (beckmann_expected_error).
+Level rule_level(const Job& spec);
+
+/// The max estimate of each level's rule on the 128 x 128 Beckmann DFG table (rule_level; the
+/// method = "auto" ladder of its dfg and energy tables; bench/quadrature_bench.cpp).
+const PerLevel<double>& beckmann_expected_error();
+/// KindInfo::model_expected_error of dfg and energy: Beckmann's ladder, or none (GGX's).
+const PerLevel<double>* model_expected_error(const Job& spec);
+
+/// The method as the file's self-description states it, for the spec's quadrature level and model.
+std::string method_description(const Job& spec);
 
 /// The NDFs of the reflection kinds, GGX the default.
 inline constexpr Distribution distributions[] = {Distribution::ggx, Distribution::beckmann};
@@ -267,7 +294,7 @@ void fill_table_by_quadrature(Table& t, const Job& spec, const ProgressFn& progr
     const double alpha = t.axes[1].parameter_at(j);
     if (alpha > 0) alphas.push_back(alpha), rows.push_back(j);
   }
-  const HalfVectorQuadrature& rule = half_vector_rule(spec.level());
+  const HalfVectorQuadrature& rule = half_vector_rule(rule_level(spec));
   with_integrand<Weights>(spec.distribution, spec.masking, [&](auto integrand) {
     parallel_items(
         t.width(),

@@ -71,6 +71,7 @@ TEST(Auto, ClimbsPastALevelExpectedNoMoreAccurate) {
   // ones may): medium, which the ladder says is coarse's rule, is skipped for fine.
   KindInfo ladder = kind_named("dfg");
   ladder.bake = bake_stating_the_ladder;
+  ladder.model_expected_error = nullptr;
   ladder.expected_error = {1e-3, 2.5e-7, 2.5e-7, 1e-8, 1e-10, 1e-12};
   Job s = test::node_spec("dfg", {4, 4});
   s.kind = &ladder;

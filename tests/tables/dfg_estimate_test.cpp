@@ -9,6 +9,7 @@
 // is checked against the finest level's estimate).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -40,14 +41,35 @@ TexelTable<N> integrate(const HalfVectorQuadrature& q, int size) {
 
 QuadratureOrder reference_order() { return test::half_vector_reference_order(); }
 
+/// Whether some level of Beckmann's tables bakes with the rule of `rule`.
+bool beckmann_bakes_with(Level rule) {
+  Job beckmann;
+  beckmann.distribution = Distribution::beckmann;
+  return std::any_of(all_levels.begin(), all_levels.end(), [&](Level level) {
+    beckmann.quadrature_level = level;
+    return reflection::rule_level(beckmann) == rule;
+  });
+}
+
+/// What `fine` and `finest` must reach on a table (their true errors).
+struct Limits {
+  double fine = 1e-9;     ///< the default tolerance's level: the cheapest rule measured below 1e-9
+  double finest = 1e-14;  ///< the reference is right to within the finest level's estimate
+  /// Only the rules Beckmann's tables bake with (reflection::rule_level), its own sharpness at
+  /// production.
+  bool beckmann_rules = false;
+  double production_sharpness = 10.0;
+};
+
 /// The largest estimate must be within `sharpness` of the largest true error.
 template <class Integrand>
-void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
+void expect_sharp_bounds(int size, const char* table, double fine_sharpness, Limits limits = {}) {
   constexpr int N = Integrand::channels;
   const TexelTable<N> ref = integrate<Integrand>(HalfVectorQuadrature(reference_order()), size);
   for (Level level : all_levels) {
+    if (limits.beckmann_rules && !beckmann_bakes_with(level)) continue;
     const TexelTable<N> t = integrate<Integrand>(half_vector_rule(level), size);
-    double largest_error = 0, largest_estimate = 0;
+    double largest_error = 0, largest_estimate = 0, tightest = HUGE_VAL;
     int unbounded = 0;
     for (int i = 0; i < size; ++i) {
       for (int j = 0; j < size; ++j) {
@@ -60,25 +82,27 @@ void expect_sharp_bounds(int size, const char* table, double fine_sharpness) {
           }
           largest_error = std::max(largest_error, truth);
           largest_estimate = std::max(largest_estimate, stated);
+          if (truth > 0) tightest = std::min(tightest, stated / truth);
         }
       }
     }
     EXPECT_EQ(unbounded, 0) << table << " level " << name(level);
-    const double sharpness = level == Level::fine ? fine_sharpness : 10.0;
+    const double sharpness = level == Level::fine         ? fine_sharpness
+                             : level == Level::production ? limits.production_sharpness
+                                                          : 10.0;
     EXPECT_LE(largest_estimate, sharpness * largest_error)
         << table << " level " << name(level) << ": estimate " << largest_estimate << ", true error "
         << largest_error;
     if (level == Level::fine) {
-      // The default tolerance's level is the cheapest rule measured below 1e-9 on these tables.
-      EXPECT_LT(largest_error, 1e-9) << table;
+      EXPECT_LT(largest_error, limits.fine) << table;
     }
     if (level == Level::finest) {
-      // The reference is right to within the finest level's estimate.
-      EXPECT_LT(largest_error, 1e-14) << table;
+      EXPECT_LT(largest_error, limits.finest) << table;
     }
-    std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f\n", table,
-                name(level).c_str(), largest_error, largest_estimate,
-                largest_estimate / largest_error);
+    std::printf("%s %-10s max true error %.2e  max estimate %.2e  ratio %.1f  unbounded %d  "
+                "tightest texel %.2f\n",
+                table, name(level).c_str(), largest_error, largest_estimate,
+                largest_estimate / largest_error, unbounded, tightest);
   }
 }
 
@@ -91,6 +115,42 @@ TEST(EmbeddedEstimate, BoundsEveryTexelOfTheAlbedoTable) {
   // (Integrand::capped_rate): at the rate of the DFG, E's estimate at `fine` was 12.9x its true
   // error.
   expect_sharp_bounds<Albedo>(32, "E 32^2", 10.0);
+}
+
+template <class Masking, class Weights>
+using Beckmann = reflection::Integrand<reflection::BeckmannDensity, Masking, Weights>;
+
+/// Beckmann's tables, whose Smith Lambda is not analytic at l = n (kinds/reflection.h:
+/// null_sqrt_rate): every texel bounded at every level, within 10x. Their `fine` errs by 3.6e-10
+/// and their `finest` by 4.6e-13 (its panels in s converge sub-geometrically), the measured
+/// figures these tables are held to. 48 x 48 for the DFG (the reference costs 7x the GGX one).
+template <class Masking, class Weights>
+using Beckmann = reflection::Integrand<reflection::BeckmannDensity, Masking, Weights>;
+
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheBeckmannTablesWithinTenfold) {
+  using reflection::BeckmannHeightCorrelated, reflection::BeckmannSeparable;
+  const Limits beckmann{4e-10, 5e-13};
+  expect_sharp_bounds<Beckmann<BeckmannHeightCorrelated<>, reflection::ScaleBias>>(48, "beckmann dfg 48^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannHeightCorrelated<>, reflection::Albedo>>(32, "beckmann E 32^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::ScaleBias>>(48, "beckmann separable dfg 48^2", 10.0, beckmann);
+  expect_sharp_bounds<Beckmann<BeckmannSeparable<>, reflection::Albedo>>(32, "beckmann separable E 32^2", 10.0, beckmann);
+}
+
+// Schlick-Smith masking over the Beckmann NDF: analytic at l = n, geometric rates
+// (BeckmannProfile::null_rho_scale), at the rules Beckmann's tables use. At production the
+// estimate is the bound on the ungraded G2 layers (layer_threshold), ~90x the true error.
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheBeckmannSchlickTables) {
+  Limits limits{1e-10, 1e-14, true, 100.0};
+  expect_sharp_bounds<Beckmann<reflection::SchlickK<>, reflection::ScaleBias>>(48, "beckmann schlick dfg 48^2", 10.0, limits);
+  expect_sharp_bounds<Beckmann<reflection::SchlickK<>, reflection::Albedo>>(32, "beckmann schlick E 32^2", 10.0, limits);
+}
+
+TEST(EmbeddedEstimate, BoundsEveryTexelOfTheSeparableGgxTables) {
+  // Separable GGX's E keeps the DFG's capped rate (0.75, Integrand::capped_rate): 15.7x at fine,
+  // bounded everywhere.
+  using G = reflection::GgxDensity;
+  expect_sharp_bounds<reflection::Integrand<G, reflection::GgxSeparable<>, reflection::ScaleBias>>(48, "ggx separable dfg 48^2", 10.0);
+  expect_sharp_bounds<reflection::Integrand<G, reflection::GgxSeparable<>, reflection::Albedo>>(32, "ggx separable E 32^2", 16.0);
 }
 
 }  // namespace

@@ -164,13 +164,11 @@ void compare_with_golden(const Table& table, const TableOutput& spec, const Pipe
   }
 }
 
-/// Bakes each table and writes it into the output directory (to temporaries: `batch` renames them)
-/// or, for a check, compares it with its golden files. The files of every table but the last are
-/// fsynced while the next one bakes.
-void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r, OutputBatch* batch) {
+/// Bakes each table and writes it into the output directory (to temporaries: the current
+/// OutputBatch renames them) or, for a check, compares it with its golden files.
+void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r) {
   for (const TableJob* job : specs) {
     const TableOutput& spec = output_of(*job);
-    if (batch) batch->sync_early(job != specs.back());
     Table table = bake_observed(*job, o.observer);
     for (const std::string& w : table.warnings) {
       if (o.observer.warning) o.observer.warning(table.name, w);
@@ -187,7 +185,7 @@ void bake_tables(const Specs& specs, const PipelineOptions& o, BakeReport& r, Ou
 BakeReport check_recipe(const Specs& specs, const PipelineOptions& o, BakeReport r) {
   prepare_check(r, specs, o);
   r.check.emplace();
-  bake_tables(specs, o, r, nullptr);
+  bake_tables(specs, o, r);
   require_comparison(*r.check, o.check);
   if (!r.report.empty()) {
     OutputBatch batch;
@@ -234,7 +232,7 @@ BakeReport update_recipe(const Specs& specs, const PipelineOptions& o, BakeRepor
   const std::unique_ptr<DirectoryLock> lock = prepare_output(r, specs, o.preview);
   OutputBatch batch;
   r.check.emplace();
-  bake_tables(specs, o, r, &batch);
+  bake_tables(specs, o, r);
   lock->check_in_place();
   r.updates = golden_updates(r);
   throw_if_stopped();
@@ -247,7 +245,7 @@ BakeReport update_recipe(const Specs& specs, const PipelineOptions& o, BakeRepor
 BakeReport write_recipe(const Recipe& recipe, const Specs& specs, const PipelineOptions& o, BakeReport r) {
   const std::unique_ptr<DirectoryLock> lock = prepare_output(r, specs, o.preview);
   OutputBatch batch;  // every file appears at the end, together, or none does
-  bake_tables(specs, o, r, &batch);
+  bake_tables(specs, o, r);
   lock->check_in_place();  // the manifest reads the temporaries back: they must still be there
   const RecipeSource source{recipe.path, o.preset, o.installed_recipe};
   write_text_file(r.manifest, manifest_json(source, r.output_dir, manifest_tables(specs, r)));

@@ -183,8 +183,8 @@ void remove_temporaries(const std::vector<OutputBatch::Pending>& files, size_t f
 
 }  // namespace
 
-/// fsyncs the temporaries handed to a batch (with sync_early on), one after the other on a thread
-/// of its own, while the bake goes on: on ext4 each fsync waits for a journal commit (several ms), which the batch's
+/// fsyncs the temporaries handed to a batch, one after the other on a thread of its own, while the
+/// bake goes on: on ext4 each fsync waits for a journal commit (several ms), which the batch's
 /// commit would otherwise wait for file by file at the end. Only a head start: the commit still
 /// fsyncs every file itself, through a descriptor it opens and checks, and reports its errors; this
 /// thread ignores them. Its signals are blocked, so SIGINT and SIGTERM still interrupt the bake's
@@ -290,7 +290,7 @@ void AtomicFile::commit() {
   // In a batch, the fsync waits for the batch's commit (sync_temporaries), which makes every file
   // durable before the first rename.
   const auto failed = [&] { return OutputError("cannot write " + target_ + ": " + std::strerror(errno)); };
-  if (current_batch) current_batch->start_sync(fd_);
+  if (current_batch) current_batch->sync_early(fd_);
   else if (!synced(fd_)) throw failed();
   if (fstat(fd_, &st) != 0) throw failed();
   const int closed = close(fd_);
@@ -314,9 +314,8 @@ OutputBatch::~OutputBatch() {
   remove_temporaries(pending_, 0);
 }
 
-void OutputBatch::start_sync(int fd) {
+void OutputBatch::sync_early(int fd) {
   start_writeback(fd);
-  if (!early_) return;
   const int own = fcntl(fd, F_DUPFD_CLOEXEC, 0);
   if (own < 0) return;  // out of descriptors: the commit's fsync does it all
   if (!early_sync_) early_sync_ = std::make_unique<EarlySync>();

@@ -70,11 +70,6 @@ class OutputBatch {
   /// cannot be flushed or renamed (before the first rename, nothing has changed).
   void commit();
 
-  /// Whether the files handed over from now on are fsynced at once, on a thread of the batch's own
-  /// (EarlySync), instead of only by commit(): worth its thread where more work follows before
-  /// the commit (a bake's tables but the last), for the commit's fsyncs then find them on disk.
-  void sync_early(bool on) { early_ = on; }
-
   /// A temporary handed over, with the identity (device, inode) it had when it was written.
   struct Pending {
     std::string temp, target;
@@ -86,11 +81,10 @@ class OutputBatch {
   friend class AtomicFile;
   friend std::string current_location(const std::string& target);
   class EarlySync;
-  /// Starts the written temporary `fd` on its way to disk: its writeback and, with sync_early on,
-  /// an fsync on the batch's EarlySync thread.
-  void start_sync(int fd);
+  /// Starts the written temporary `fd` on its way to disk: its writeback, and an fsync on the
+  /// batch's EarlySync thread.
+  void sync_early(int fd);
   std::vector<Pending> pending_;
-  bool early_ = false;
   std::unique_ptr<EarlySync> early_sync_;  ///< fsyncs the handed-over files while the bake goes on
   OutputBatch* outer_;
 };

@@ -3,8 +3,6 @@
 
 #include <fcntl.h>
 #include <limits.h>
-#include <pthread.h>
-#include <signal.h>
 #include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,14 +10,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
-#include <condition_variable>
 #include <cstring>
-#include <deque>
 #include <filesystem>
-#include <mutex>
 #include <set>
 #include <string_view>
-#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -183,70 +177,6 @@ void remove_temporaries(const std::vector<OutputBatch::Pending>& files, size_t f
 
 }  // namespace
 
-/// fsyncs the temporaries handed to a batch, one after the other on a thread of its own, while the
-/// bake goes on: on ext4 each fsync waits for a journal commit (several ms), which the batch's
-/// commit would otherwise wait for file by file at the end. Only a head start: the commit still
-/// fsyncs every file itself, through a descriptor it opens and checks, and reports its errors; this
-/// thread ignores them. Its signals are blocked, so SIGINT and SIGTERM still interrupt the bake's
-/// own thread.
-class OutputBatch::EarlySync {
- public:
-  EarlySync(const EarlySync&) = delete;
-  EarlySync& operator=(const EarlySync&) = delete;
-  EarlySync() {
-    sigset_t all, previous;
-    sigfillset(&all);
-    pthread_sigmask(SIG_SETMASK, &all, &previous);  // the thread inherits the mask
-    thread_ = std::thread([this] { run(); });
-    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
-  }
-  ~EarlySync() { stop(); }
-
-  /// Queues `fd`, a descriptor of its own for a written temporary, to be fsynced and closed.
-  void add(int fd) {
-    const std::lock_guard<std::mutex> hold(lock_);
-    queue_.push_back(fd);
-    wake_.notify_one();
-  }
-
-  /// Closes what is still queued unsynced and waits for the fsync under way.
-  void stop() {
-    {
-      const std::lock_guard<std::mutex> hold(lock_);
-      stopping_ = true;
-      for (const int fd : queue_) close(fd);
-      queue_.clear();
-      wake_.notify_one();
-    }
-    if (thread_.joinable()) thread_.join();
-  }
-
- private:
-  void run() {
-    std::unique_lock<std::mutex> hold(lock_);
-    while (true) {
-      wake_.wait(hold, [this] { return stopping_ || !queue_.empty(); });
-      if (stopping_) return;
-      const int fd = queue_.front();
-      queue_.pop_front();
-      hold.unlock();
-      synced(fd);
-      close(fd);
-      hold.lock();
-    }
-  }
-
-  std::mutex lock_;
-  std::condition_variable wake_;
-  std::deque<int> queue_;
-  bool stopping_ = false;
-  std::thread thread_;
-};
-
-namespace {
-
-}  // namespace
-
 // The names temporary_path() makes: "." STEM ".brdfbake-tmp." 16 lower-case hex digits, then an
 // extension without dots or none (STEM may itself hold the marker: every occurrence is tried). No
 // std::regex: compiling one costs more than the rest of a small bake's start-up.
@@ -290,7 +220,7 @@ void AtomicFile::commit() {
   // In a batch, the fsync waits for the batch's commit (sync_temporaries), which makes every file
   // durable before the first rename.
   const auto failed = [&] { return OutputError("cannot write " + target_ + ": " + std::strerror(errno)); };
-  if (current_batch) current_batch->sync_early(fd_);
+  if (current_batch) start_writeback(fd_);
   else if (!synced(fd_)) throw failed();
   if (fstat(fd_, &st) != 0) throw failed();
   const int closed = close(fd_);
@@ -310,21 +240,11 @@ OutputBatch::OutputBatch() : outer_(current_batch) { current_batch = this; }
 
 OutputBatch::~OutputBatch() {
   current_batch = outer_;
-  early_sync_.reset();
   remove_temporaries(pending_, 0);
-}
-
-void OutputBatch::sync_early(int fd) {
-  start_writeback(fd);
-  const int own = fcntl(fd, F_DUPFD_CLOEXEC, 0);
-  if (own < 0) return;  // out of descriptors: the commit's fsync does it all
-  if (!early_sync_) early_sync_ = std::make_unique<EarlySync>();
-  early_sync_->add(own);
 }
 
 void OutputBatch::commit() {
   current_batch = outer_;
-  early_sync_.reset();  // what it has not begun, sync_temporaries does now
   std::vector<Pending> pending = std::move(pending_);
   pending_.clear();
   // Every target is checked before the first rename, so a read-only or linked target found here

@@ -9,7 +9,6 @@
 #include <sys/types.h>
 
 #include <cstddef>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -80,12 +79,7 @@ class OutputBatch {
  private:
   friend class AtomicFile;
   friend std::string current_location(const std::string& target);
-  class EarlySync;
-  /// Starts the written temporary `fd` on its way to disk: its writeback, and an fsync on the
-  /// batch's EarlySync thread.
-  void sync_early(int fd);
   std::vector<Pending> pending_;
-  std::unique_ptr<EarlySync> early_sync_;  ///< fsyncs the handed-over files while the bake goes on
   OutputBatch* outer_;
 };
 

@@ -80,7 +80,16 @@ void add_outer_panel(OuterRule& r, const OuterOrders& level, Panel p) {
 /// 1e-15 of the ln term at alpha = 1).
 double finest_mu_panel(double alpha) { return std::clamp(alpha / 4, 0x1p-30, 0x1p-10); }
 
-OuterRule outer_rule(const OuterOrders& level, const Axis& roughness) {
+/// How near mu = 1 the top of the outer rule is graded, by ratio 2, where E(mu) is not analytic
+/// there: Beckmann's Lambda holds exp(-a^2) with a^2 = mu^2 / (alpha^2 (1 - mu^2)), smooth but
+/// with an essential singularity at mu = 1, so one panel [1/2, 1] converges sub-geometrically and
+/// its null rules miss it (finest erred by 1.4e-9, stated 4.2e-13). Graded, each panel [1 - 2h,
+/// 1 - h] is analytic within its ratio-2 Bernstein ellipse, as the panels towards 0; the last
+/// holds exp(-1 / (2 h alpha^2)) < 1e-40 of the singular part at alpha <= 1. 0 (no grading)
+/// for GGX, whose E is analytic at mu = 1.
+double finest_top_panel(Distribution d) { return d == Distribution::beckmann ? 0x1p-12 : 0; }
+
+OuterRule outer_rule(const OuterOrders& level, const Axis& roughness, double finest_top) {
   OuterRule r;
   double deepest = 0x1p-10;
   for (int j = 0; j < roughness.size; ++j) {
@@ -88,7 +97,10 @@ OuterRule outer_rule(const OuterOrders& level, const Axis& roughness) {
   }
   // The shared panels above `deepest`; each row's depth is the lowest of their ends within its
   // own finest width, and each depth gets its last panel [0, depth].
-  const std::vector<Panel> graded = graded_panels(0, 1, 0, deepest, 0.5);
+  std::vector<Panel> graded = graded_panels(0, finest_top > 0 ? 0.5 : 1, 0, deepest, 0.5);
+  if (finest_top > 0) {
+    for (const Panel& p : graded_panels(0.5, 1, 1, finest_top, 0.5)) graded.push_back(p);
+  }
   for (int j = 0; j < roughness.size; ++j) {
     const double alpha = roughness.parameter_at(j);
     double d = 0;
@@ -134,7 +146,7 @@ void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
   // The outer orders match the inner rule's level (Beckmann's differs: reflection::rule_level).
   const Level inner = reflection::rule_level(spec);
   const OuterOrders& level = outer_orders[inner];
-  const OuterRule outer = outer_rule(level, roughness);
+  const OuterRule outer = outer_rule(level, roughness, finest_top_panel(spec.distribution));
   const HalfVectorQuadrature& rule = half_vector_rule(inner);
   // E at every outer node for the rows that use it: an E table whose columns are those nodes.
   const int nodes = static_cast<int>(outer.mu.size());
@@ -161,7 +173,8 @@ void eavg_by_quadrature(Table& t, const Job& spec, const ProgressFn& progress) {
     t.error_at(j, 0, 0) = avg.error[0];
   }
   t.attributes.push_back({"method", "E_avg = 2 integral E(mu) mu dmu: Gauss-Legendre in mu on panels graded towards "
-                                    "mu = 0 (up to " + std::to_string(level.most) +
+                                    "mu = 0" + std::string(finest_top_panel(spec.distribution) > 0 ? " and towards mu = 1" : "") +
+                                    " (up to " + std::to_string(level.most) +
                                         " nodes per panel, fewer towards 0; error from the panels' null rules), E by " +
                                         reflection::method_description(spec)});
 }

@@ -59,7 +59,8 @@ class PoolStart {
   ~PoolStart() {  // never joinable here: its starter (a parallel_items call, an EarlyPoolStart) joined it
     if (loader_.joinable()) loader_.join();
   }
-  /// Joins the loader (waiting for it if need be): the module's table, or nullptr if there is none.
+  /// Joins the loader (waiting for it if need be): the module's table, or nullptr if there is none
+  /// or no start has begun.
   const brdfbake_parallel_module* join() {
     std::lock_guard<std::mutex> guard(lock_);
     if (loader_.joinable()) loader_.join();
@@ -141,9 +142,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
   // Whatever happens (an item may throw), a loader this call may have started is joined before it
   // returns.
   struct JoinLoader {
-    ~JoinLoader() {
-      if (pool_start.begun()) pool_start.join();
-    }
+    ~JoinLoader() { pool_start.join(); }
   } join_loader;
   int k = 0;
   for (; k < count && !stop_requested(); ++k) {
@@ -156,7 +155,7 @@ void parallel_items(int count, const std::function<void(int)>& item, const Progr
     }
     run(k);
   }
-  const brdfbake_parallel_module* pool = pool_start.begun() ? pool_start.join() : nullptr;
+  const brdfbake_parallel_module* pool = pool_start.join();
   if (k < count && !stop_requested()) {
     if (!pool) {  // no module (not installed): the calling thread does the rest
       for (; k < count && !stop_requested(); ++k) run(k);
@@ -173,9 +172,7 @@ EarlyPoolStart::EarlyPoolStart(bool worth) {
   if (worth && !serial_only && worker_count() > 1) pool_start.ready();
 }
 
-EarlyPoolStart::~EarlyPoolStart() {
-  if (pool_start.begun()) pool_start.join();
-}
+EarlyPoolStart::~EarlyPoolStart() { pool_start.join(); }
 
 int worker_count() {
   if (serial_only) return 1;
